@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(tide VERSION 0.1.0 DESCRIPTION "Header-only C++20 toolkit for optimal control and control co-design"
+        LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Options default to ON only when tide is the top-level project (fmt's rule):
+# a consumer that adds tide with add_subdirectory builds nothing of ours.
+option(TIDE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(TIDE_BUILD_EXAMPLES "Build the examples (classic problems, FOWT)" ${PROJECT_IS_TOP_LEVEL})
+option(TIDE_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" OFF)
+option(TIDE_WITH_IPOPT "Provide the tide::ipopt target (needs Ipopt through pkg-config)" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# --- tide::tide: the header-only core (Eigen only) --------------------------
+add_library(tide INTERFACE)
+add_library(tide::tide ALIAS tide)
+target_include_directories(tide INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(tide INTERFACE cxx_std_20)
+target_link_libraries(tide INTERFACE Eigen3::Eigen)
+set_target_properties(tide PROPERTIES EXPORT_NAME tide)
+
+# --- tide::ipopt: the Ipopt adapter ------------------------------------------
+if(TIDE_WITH_IPOPT)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET GLOBAL ipopt)
+  add_library(tide_ipopt INTERFACE)
+  add_library(tide::ipopt ALIAS tide_ipopt)
+  target_link_libraries(tide_ipopt INTERFACE tide PkgConfig::IPOPT)
+  set_target_properties(tide_ipopt PROPERTIES EXPORT_NAME ipopt)
+endif()
+
+# --- warnings for the project's own targets only (never forced on users) -----
+add_library(tide_project_warnings INTERFACE)
+target_compile_options(tide_project_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(TIDE_WERROR)
+  target_compile_options(tide_project_warnings INTERFACE -Werror)
+endif()
+
+# --- install and export ------------------------------------------------------
+install(DIRECTORY include/tide DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(tide_export_targets tide)
+if(TIDE_WITH_IPOPT)
+  list(APPEND tide_export_targets tide_ipopt)
+endif()
+install(TARGETS ${tide_export_targets} EXPORT tideTargets)
+set(TIDE_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/tide)
+install(EXPORT tideTargets NAMESPACE tide:: DESTINATION ${TIDE_CMAKE_DIR})
+export(EXPORT tideTargets NAMESPACE tide:: FILE ${PROJECT_BINARY_DIR}/tideTargets.cmake)
+configure_package_config_file(cmake/tideConfig.cmake.in ${PROJECT_BINARY_DIR}/tideConfig.cmake
+  INSTALL_DESTINATION ${TIDE_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/tideConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/tideConfig.cmake ${PROJECT_BINARY_DIR}/tideConfigVersion.cmake
+  DESTINATION ${TIDE_CMAKE_DIR})
+
+# --- project parts -----------------------------------------------------------
+if(TIDE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(TIDE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TIDE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,13 @@
+# One executable per classic problem: examples/classic/<name>.cpp -> tide_<name>.
+if(NOT TIDE_WITH_IPOPT)
+  return()
+endif()
+find_package(CLI11 CONFIG REQUIRED)
+file(GLOB tide_classic_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(TIDE_CLASSIC_EXAMPLES "" CACHE INTERNAL "")
+foreach(source ${tide_classic_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE tide::ipopt CLI11::CLI11 tide_project_warnings)
+  set(TIDE_CLASSIC_EXAMPLES ${TIDE_CLASSIC_EXAMPLES} ${name} CACHE INTERNAL "")
+endforeach()

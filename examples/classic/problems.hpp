@@ -1,0 +1,171 @@
+/// @file problems.hpp
+/// @brief The classic optimal-control problems with known optima, shared by
+/// the example executables and the tests.
+///
+/// Each struct follows tide's problem concept (tide/ocp/problem.hpp) and has
+/// `known_optimum()`, the exact optimal objective.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+#include "tide/tide.hpp"
+
+namespace classic {
+
+using tide::Vec;
+
+/// Brachistochrone with free final time (Bryson & Ho 1975, sec. 2.7): a bead
+/// slides without friction from rest at the origin to (xf, yf) (y downward)
+/// in minimum time. States [x, y, v], control theta (angle from the vertical).
+/// The optimum is a cycloid x = R (phi - sin phi), y = R (1 - cos phi), and
+/// tf = phi_f sqrt(R / g).
+struct Brachistochrone {
+  static constexpr int nx = 3, nu = 1, np = 0, nb = 0;
+  double g = 9.81, xf = 2.0, yf = 2.0;
+
+  template <class T>
+  void dynamics(const Vec<T, 3>& x, const Vec<T, 1>& u, const Vec<T, 0>&, const T&,
+                Vec<T, 3>& xdot) const {
+    using std::cos;
+    using std::sin;
+    xdot(0) = x(2) * sin(u(0));
+    xdot(1) = x(2) * cos(u(0));
+    xdot(2) = g * cos(u(0));
+  }
+  template <class T>
+  T terminal_cost(const Vec<T, 3>&, const Vec<T, 3>&, const T& t0, const T& tf,
+                  const Vec<T, 0>&) const {
+    return tf - t0;
+  }
+  tide::ocp::Bounds<Brachistochrone> bounds() const {
+    tide::ocp::Bounds<Brachistochrone> b;
+    b.fix_initial_state(Vec<double, 3>(0, 0, 0));
+    b.xf_lower = Vec<double, 3>(xf, yf, -tide::ocp::infinity);
+    b.xf_upper = Vec<double, 3>(xf, yf, tide::ocp::infinity);
+    b.x_lower = Vec<double, 3>(-10, -10, 0);
+    b.x_upper = Vec<double, 3>(10, 10, 20);
+    b.u_lower(0) = 0;
+    b.u_upper(0) = std::numbers::pi;
+    b.t0_lower = b.t0_upper = 0;
+    b.tf_lower = 0.1;
+    b.tf_upper = 10;
+    return b;
+  }
+  tide::ocp::Guess guess() const {
+    return tide::ocp::Guess::linear(tide::VectorXd::Zero(3), Eigen::Vector3d(xf, yf, 5),
+                                    tide::VectorXd::Constant(1, 1.0),
+                                    tide::VectorXd::Constant(1, 1.0), 0.0, 1.0);
+  }
+  /// tf of the cycloid through (xf, yf): solve (phi - sin phi)/(1 - cos phi) = xf/yf by bisection.
+  double known_optimum() const {
+    double lo = 1e-9, hi = 2 * std::numbers::pi - 1e-9;
+    auto r = [&](double phi) { return (phi - std::sin(phi)) / (1 - std::cos(phi)) - xf / yf; };
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (r(mid) > 0 ? hi : lo) = mid;
+    }
+    const double phi = 0.5 * (lo + hi), R = yf / (1 - std::cos(phi));
+    return phi * std::sqrt(R / g);
+  }
+};
+
+/// Bryson-Denham problem (Bryson & Ho 1975, sec. 3.11): a state-constrained
+/// double integrator. min 1/2 int u^2 over [0, 1], x(0) = 0, v(0) = 1,
+/// x(1) = 0, v(1) = -1, x <= l. For l <= 1/6 the optimum is 4/(9 l) = 4 at l = 1/9.
+struct BrysonDenham {
+  static constexpr int nx = 2, nu = 1;
+  static constexpr bool fixed_horizon = true;
+  double l = 1.0 / 9.0;
+
+  template <class T>
+  void dynamics(const Vec<T, 2>& x, const Vec<T, 1>& u, const Vec<T, 0>&, const T&,
+                Vec<T, 2>& xdot) const {
+    xdot(0) = x(1);
+    xdot(1) = u(0);
+  }
+  template <class T>
+  T running_cost(const Vec<T, 2>&, const Vec<T, 1>& u, const Vec<T, 0>&, const T&) const {
+    return 0.5 * u(0) * u(0);
+  }
+  tide::ocp::Bounds<BrysonDenham> bounds() const {
+    tide::ocp::Bounds<BrysonDenham> b;
+    b.fix_initial_state(Vec<double, 2>(0, 1));
+    b.fix_final_state(Vec<double, 2>(0, -1));
+    b.x_upper(0) = l;
+    b.fix_times(0, 1);
+    return b;
+  }
+  tide::ocp::Guess guess() const {
+    return tide::ocp::Guess::linear(Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1),
+                                    tide::VectorXd::Zero(1), tide::VectorXd::Zero(1), 0.0, 1.0);
+  }
+  double known_optimum() const { return 4.0 / (9.0 * l); }
+};
+
+/// Minimum-time double integrator: x'' = u, |u| <= 1, from rest at 0 to rest
+/// at d. Bang-bang optimum: u = +1 then -1, switching at tf/2, tf* = 2 sqrt(d).
+struct MinimumTimeDoubleIntegrator {
+  static constexpr int nx = 2, nu = 1;
+  double d = 1.0;
+
+  template <class T>
+  void dynamics(const Vec<T, 2>& x, const Vec<T, 1>& u, const Vec<T, 0>&, const T&,
+                Vec<T, 2>& xdot) const {
+    xdot(0) = x(1);
+    xdot(1) = u(0);
+  }
+  template <class T>
+  T terminal_cost(const Vec<T, 2>&, const Vec<T, 2>&, const T& t0, const T& tf,
+                  const Vec<T, 0>&) const {
+    return tf - t0;
+  }
+  tide::ocp::Bounds<MinimumTimeDoubleIntegrator> bounds() const {
+    tide::ocp::Bounds<MinimumTimeDoubleIntegrator> b;
+    b.fix_initial_state(Vec<double, 2>(0, 0));
+    b.fix_final_state(Vec<double, 2>(d, 0));
+    b.u_lower(0) = -1;
+    b.u_upper(0) = 1;
+    b.t0_lower = b.t0_upper = 0;
+    b.tf_lower = 0.1;
+    b.tf_upper = 10;
+    return b;
+  }
+  tide::ocp::Guess guess() const {
+    return tide::ocp::Guess::linear(Eigen::Vector2d(0, 0), Eigen::Vector2d(d, 0),
+                                    tide::VectorXd::Zero(1), tide::VectorXd::Zero(1), 0.0, 1.0);
+  }
+  double known_optimum() const { return 2.0 * std::sqrt(d); }
+};
+
+/// Linear-quadratic regulator: min 1/2 int (x^2 + u^2) dt over [0, T],
+/// x' = u, x(0) = 1, x(T) free. Riccati: p(t) = tanh(T - t), u = -p x,
+/// optimum J* = tanh(T) / 2. Smooth, so the Radau error falls exponentially.
+struct LinearQuadratic {
+  static constexpr int nx = 1, nu = 1;
+  static constexpr bool fixed_horizon = true;
+  double horizon = 2.0;
+
+  template <class T>
+  void dynamics(const Vec<T, 1>&, const Vec<T, 1>& u, const Vec<T, 0>&, const T&,
+                Vec<T, 1>& xdot) const {
+    xdot(0) = u(0);
+  }
+  template <class T>
+  T running_cost(const Vec<T, 1>& x, const Vec<T, 1>& u, const Vec<T, 0>&, const T&) const {
+    return 0.5 * (x(0) * x(0) + u(0) * u(0));
+  }
+  tide::ocp::Bounds<LinearQuadratic> bounds() const {
+    tide::ocp::Bounds<LinearQuadratic> b;
+    b.fix_initial_state(Vec<double, 1>(1.0));
+    b.fix_times(0, horizon);
+    return b;
+  }
+  tide::ocp::Guess guess() const {
+    return tide::ocp::Guess::linear(tide::VectorXd::Ones(1), tide::VectorXd::Zero(1),
+                                    tide::VectorXd::Zero(1), tide::VectorXd::Zero(1), 0.0, horizon);
+  }
+  double known_optimum() const { return 0.5 * std::tanh(horizon); }
+};
+
+}  // namespace classic

@@ -1,0 +1,26 @@
+# The FOWT flagship example: headers under examples/fowt/ (namespace fowt),
+# the `fowt` command (examples/fowt/cli/*.cpp) and the data-deriving tools
+# (examples/fowt/tools/<name>.cpp -> fowt_<name>).
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(fowt_lib INTERFACE)
+target_include_directories(fowt_lib INTERFACE ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(fowt_lib INTERFACE tide::ipopt nlohmann_json::nlohmann_json CLI11::CLI11
+                      Threads::Threads)
+target_compile_definitions(fowt_lib INTERFACE
+  FOWT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+file(GLOB fowt_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(fowt_cli_sources)
+  add_executable(fowt ${fowt_cli_sources})
+  target_link_libraries(fowt PRIVATE fowt_lib tide_project_warnings)
+endif()
+
+file(GLOB fowt_tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
+foreach(source ${fowt_tool_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(fowt_${name} ${source})
+  target_link_libraries(fowt_${name} PRIVATE fowt_lib tide_project_warnings)
+endforeach()

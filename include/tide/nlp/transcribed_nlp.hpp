@@ -1,0 +1,881 @@
+/// @file transcribed_nlp.hpp
+/// @brief An optimal-control problem transcribed on a mesh: the NLP with exact
+/// sparse Jacobian and Hessian of the Lagrangian, scaled by the problem's
+/// characteristic magnitudes.
+///
+/// Layer: nlp (uses ad, ocp, transcription, sparse). docs/math/assembly.md
+/// describes the assembly; in short:
+/// - a node term is the function z_i -> [(tf - t0) f, path c, (tf - t0) L] of
+///   z_i = [x_i, u_i, p, (t0, tf)] (width W, a compile-time constant);
+/// - its Jacobian block comes from one pass with Dual<double, W>, its
+///   Lagrangian Hessian block from one pass with Dual2<W> on the multiplier
+///   weighted sum (multipliers are run-time inputs, nothing is re-taped);
+/// - blocks are scattered into fixed global patterns through maps built once,
+///   from the transcription's declared structure and the structural pattern of
+///   the user's functions (found with SparsityScalar), never from finite differences;
+/// - constraint rows: defects (e * nx + k), then path constraints (node by node),
+///   then boundary constraints.
+/// Evaluations allocate no heap memory.
+#pragma once
+
+#include <array>
+#include <bitset>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "tide/ad/ad.hpp"
+#include "tide/core/error.hpp"
+#include "tide/ocp/guess.hpp"
+#include "tide/ocp/problem.hpp"
+#include "tide/sparse/pattern.hpp"
+#include "tide/sparse/scatter_map.hpp"
+#include "tide/transcription/layout.hpp"
+#include "tide/transcription/transcription.hpp"
+
+namespace tide::nlp {
+
+template <class P>
+class TranscribedNlp {
+  static_assert(ocp::check_problem<P>());
+
+ public:
+  static constexpr int nx = P::nx, nu = P::nu, np = ocp::np_of<P>, nc = ocp::nc_of<P>,
+                       nb = ocp::nb_of<P>, nt = ocp::nt_of<P>;
+  static constexpr int W = nx + nu + np + nt;   ///< width of a node term
+  static constexpr int Wb = 2 * nx + np + nt;   ///< width of the boundary term
+  static constexpr int nout = nx + nc;          ///< constraint outputs of a node term
+  static constexpr bool has_running_cost = ocp::HasRunningCostFor<P, double>;
+  static constexpr bool has_terminal_cost = ocp::HasTerminalCostFor<P, double>;
+  using Method = transcription::Method;
+  using Mesh = transcription::Mesh;
+
+  /// Transcribes `problem` with `method` on `mesh`, starting from `guess`.
+  /// @throws BoundsError, SizeError, NonFiniteError, MeshError for bad input.
+  TranscribedNlp(P problem, Method method, const Mesh& mesh, const ocp::Guess& guess)
+      : problem_(std::move(problem)),
+        method_(method),
+        mesh_(mesh),
+        structure_(transcription::make_structure(method, mesh)) {
+    bounds_ = problem_.bounds();
+    if constexpr (ocp::HasScales<P>) scales_ = problem_.scales();
+    validate_bounds_and_scales();
+    layout_ = transcription::Layout(structure_, nx, nu, np, bounds_.initial_time_free(),
+                                    bounds_.final_time_free());
+    build_index_maps();
+    build_scales();
+    make_initial_point(guess);
+    check_finite_at_guess();
+    build_patterns();
+    scratch_x_.resize(layout_.variables());
+  }
+
+  // ---- sizes and bounds (NLP concept) --------------------------------------
+  Index variables() const { return layout_.variables(); }
+  Index constraints() const { return m_; }
+
+  void variable_bounds(std::span<double> lower, std::span<double> upper) const {
+    for (Index j = 0; j < variables(); ++j) {
+      lower[j] = x_lower_[j] / var_scale_[j];
+      upper[j] = x_upper_[j] / var_scale_[j];
+    }
+  }
+  void constraint_bounds(std::span<double> lower, std::span<double> upper) const {
+    for (Index r = 0; r < m_; ++r) {
+      lower[r] = g_lower_[r] / row_scale_[r];
+      upper[r] = g_upper_[r] / row_scale_[r];
+    }
+  }
+  /// The guess sampled on the mesh, in the solver's (scaled) coordinates.
+  void initial_point(std::span<double> x) const {
+    for (Index j = 0; j < variables(); ++j) x[j] = initial_[j] / var_scale_[j];
+  }
+
+  // ---- values ----------------------------------------------------------------
+  double objective(std::span<const double> xs) {
+    const double* x = unscale(xs);
+    double f = 0;
+    if constexpr (has_running_cost) {
+      std::array<double, W> z;
+      for (int ci = 0; ci < collocation_count(); ++ci) {
+        load_node(x, ci, z.data());
+        f += weights_[ci] * node_cost<double>(z.data(), tau_[ci]);
+      }
+    }
+    if constexpr (has_terminal_cost) {
+      std::array<double, Wb> zb;
+      load_boundary(x, zb.data());
+      f += boundary_cost<double>(zb.data());
+    }
+    return f / scales_.objective;
+  }
+
+  void constraint_values(std::span<const double> xs, std::span<double> g) {
+    const double* x = unscale(xs);
+    for (Index r = 0; r < m_; ++r) g[r] = 0;
+    // Linear part of the defects.
+    for (std::size_t e = 0; e < structure_.defects.size(); ++e)
+      for (auto [pt, a] : structure_.defects[e].states)
+        for (int k = 0; k < nx; ++k) g[e * nx + k] += a * x[layout_.x(pt) + k];
+    std::array<double, W> z;
+    std::array<double, nout> out;
+    for (int ci = 0; ci < collocation_count(); ++ci) {
+      load_node(x, ci, z.data());
+      node_constraints<double>(z.data(), tau_[ci], out.data());
+      for (Index k = node_defect_offset_[ci]; k < node_defect_offset_[ci + 1]; ++k) {
+        const auto [e, b] = node_defects_[k];
+        for (int c = 0; c < nx; ++c) g[e * nx + c] += b * out[c];
+      }
+      for (int j = 0; j < nc; ++j) g[path_row(ci, j)] = out[nx + j];
+    }
+    if constexpr (nb > 0) {
+      std::array<double, Wb> zb;
+      std::array<double, nb> bout;
+      load_boundary(x, zb.data());
+      boundary_constraints<double>(zb.data(), bout.data());
+      for (int j = 0; j < nb; ++j) g[boundary_row(j)] = bout[j];
+    }
+    for (Index r = 0; r < m_; ++r) g[r] /= row_scale_[r];
+  }
+
+  // ---- first derivatives -----------------------------------------------------
+  void gradient(std::span<const double> xs, std::span<double> grad) {
+    const double* x = unscale(xs);
+    for (Index j = 0; j < variables(); ++j) grad[j] = 0;
+    if constexpr (has_running_cost) {
+      std::array<Jet, W> z;
+      std::array<double, W> local;
+      for (int ci = 0; ci < collocation_count(); ++ci) {
+        load_node(x, ci, z.data());
+        const Jet c = node_cost<Jet>(z.data(), tau_[ci]);
+        for (int a = 0; a < W; ++a) local[a] = c.v[a];
+        grad_nodes_.apply(ci, local.data(), grad.data());
+      }
+    }
+    if constexpr (has_terminal_cost) {
+      std::array<JetB, Wb> zb;
+      std::array<double, Wb> local;
+      load_boundary(x, zb.data());
+      const JetB c = boundary_cost<JetB>(zb.data());
+      for (int a = 0; a < Wb; ++a) local[a] = c.v[a];
+      grad_boundary_.apply(0, local.data(), grad.data());
+    }
+  }
+
+  Index jacobian_nonzeros() const { return jacobian_.nonzeros(); }
+  void jacobian_structure(std::span<Index> rows, std::span<Index> cols) const {
+    std::copy(jacobian_.rows().begin(), jacobian_.rows().end(), rows.begin());
+    std::copy(jacobian_.cols().begin(), jacobian_.cols().end(), cols.begin());
+  }
+  void jacobian_values(std::span<const double> xs, std::span<double> values) {
+    const double* x = unscale(xs);
+    std::copy(jacobian_constant_.begin(), jacobian_constant_.end(), values.begin());
+    std::array<Jet, W> z;
+    std::array<Jet, nout> out;
+    std::array<double, nout * W> local;
+    for (int ci = 0; ci < collocation_count(); ++ci) {
+      load_node(x, ci, z.data());
+      node_constraints<Jet>(z.data(), tau_[ci], out.data());
+      for (int o = 0; o < nout; ++o)
+        for (int a = 0; a < W; ++a) local[o * W + a] = out[o].v[a];
+      jac_nodes_.apply(ci, local.data(), values.data());
+    }
+    if constexpr (nb > 0) {
+      std::array<JetB, Wb> zb;
+      std::array<JetB, nb> bout;
+      std::array<double, nb * Wb> blocal;
+      load_boundary(x, zb.data());
+      boundary_constraints<JetB>(zb.data(), bout.data());
+      for (int o = 0; o < nb; ++o)
+        for (int a = 0; a < Wb; ++a) blocal[o * Wb + a] = bout[o].v[a];
+      jac_boundary_.apply(0, blocal.data(), values.data());
+    }
+  }
+
+  // ---- second derivatives ----------------------------------------------------
+  Index hessian_nonzeros() const { return hessian_.nonzeros(); }
+  void hessian_structure(std::span<Index> rows, std::span<Index> cols) const {
+    std::copy(hessian_.rows().begin(), hessian_.rows().end(), rows.begin());
+    std::copy(hessian_.cols().begin(), hessian_.cols().end(), cols.begin());
+  }
+  /// Lower triangle of sigma * f + lambda^T g (scaled coordinates, scaled multipliers).
+  void hessian_values(std::span<const double> xs, double sigma, std::span<const double> lambda,
+                      std::span<double> values) {
+    const double* x = unscale(xs);
+    for (Index k = 0; k < hessian_.nonzeros(); ++k) values[k] = 0;
+    const double sigma_u = sigma / scales_.objective;
+    std::array<Jet2, W> z;
+    std::array<Jet2, nout> out;
+    std::array<double, W * W> local;
+    std::array<double, nout> mu;
+    for (int ci = 0; ci < collocation_count(); ++ci) {
+      // Multipliers of this node's outputs in the unscaled Lagrangian.
+      for (int o = 0; o < nout; ++o) mu[o] = 0;
+      for (Index k = node_defect_offset_[ci]; k < node_defect_offset_[ci + 1]; ++k) {
+        const auto [e, b] = node_defects_[k];
+        for (int c = 0; c < nx; ++c) mu[c] += b * lambda[e * nx + c] / row_scale_[e * nx + c];
+      }
+      for (int j = 0; j < nc; ++j) mu[nx + j] = lambda[path_row(ci, j)] / row_scale_[path_row(ci, j)];
+      load_node(x, ci, z.data());
+      node_constraints<Jet2>(z.data(), tau_[ci], out.data());
+      Jet2 phi(0.0);
+      for (int o = 0; o < nout; ++o)
+        if (mu[o] != 0) phi += mu[o] * out[o];
+      if constexpr (has_running_cost) {
+        if (sigma_u != 0) phi += (sigma_u * weights_[ci]) * node_cost<Jet2>(z.data(), tau_[ci]);
+      }
+      for (int a = 0; a < W; ++a)
+        for (int b = 0; b <= a; ++b) local[a * W + b] = phi.v[a].v[b];
+      hess_nodes_.apply(ci, local.data(), values.data());
+    }
+    if constexpr (nb > 0 || has_terminal_cost) {
+      std::array<Jet2B, Wb> zb;
+      std::array<double, Wb * Wb> blocal;
+      load_boundary(x, zb.data());
+      Jet2B phi(0.0);
+      if constexpr (nb > 0) {
+        std::array<Jet2B, nb> bout;
+        boundary_constraints<Jet2B>(zb.data(), bout.data());
+        for (int j = 0; j < nb; ++j)
+          phi += (lambda[boundary_row(j)] / row_scale_[boundary_row(j)]) * bout[j];
+      }
+      if constexpr (has_terminal_cost) {
+        if (sigma_u != 0) phi += sigma_u * boundary_cost<Jet2B>(zb.data());
+      }
+      for (int a = 0; a < Wb; ++a)
+        for (int b = 0; b <= a; ++b) blocal[a * Wb + b] = phi.v[a].v[b];
+      hess_boundary_.apply(0, blocal.data(), values.data());
+    }
+  }
+
+  // ---- introspection -----------------------------------------------------------
+  const P& problem() const { return problem_; }
+  Method method() const { return method_; }
+  const Mesh& mesh() const { return mesh_; }
+  const transcription::Structure& structure() const { return structure_; }
+  const transcription::Layout& layout() const { return layout_; }
+  const sparse::Pattern& jacobian_pattern() const { return jacobian_; }
+  const sparse::Pattern& hessian_pattern() const { return hessian_; }
+  /// Scale of variable j: unscaled value = scale * solver value.
+  double variable_scale(Index j) const { return var_scale_[j]; }
+  /// Scale of constraint row r: solver value = unscaled value / scale.
+  double constraint_scale(Index r) const { return row_scale_[r]; }
+  double objective_scale() const { return scales_.objective; }
+  int collocation_count() const { return static_cast<int>(colloc_.size()); }
+  /// Point index of collocation node ci.
+  int collocation_point(int ci) const { return colloc_[ci]; }
+  Index path_row(int ci, int j) const { return path_base_ + ci * nc + j; }
+  Index boundary_row(int j) const { return boundary_base_ + j; }
+  /// Solver (scaled) point -> unscaled NLP variables.
+  VectorXd unscaled(std::span<const double> xs) const {
+    VectorXd x(variables());
+    for (Index j = 0; j < variables(); ++j) x[j] = xs[j] * var_scale_[j];
+    return x;
+  }
+  /// Start time and final time at an unscaled point.
+  double t0_at(const VectorXd& x) const { return layout_.t0() >= 0 ? x[layout_.t0()] : t0_fixed_; }
+  double tf_at(const VectorXd& x) const { return layout_.tf() >= 0 ? x[layout_.tf()] : tf_fixed_; }
+  /// The dynamics f(x, u, p, t) at point `pt` of an unscaled NLP point (zero controls
+  /// at points without controls).
+  Vec<double, nx> dynamics_at(const VectorXd& x, int pt) const {
+    Vec<double, nx> xs, xdot;
+    Vec<double, nu> us = Vec<double, nu>::Zero();
+    Vec<double, np> ps;
+    for (int k = 0; k < nx; ++k) xs(k) = x[layout_.x(pt) + k];
+    if (layout_.u(pt) >= 0)
+      for (int k = 0; k < nu; ++k) us(k) = x[layout_.u(pt) + k];
+    for (int k = 0; k < np; ++k) ps(k) = x[layout_.p() + k];
+    const double t0 = t0_at(x), tf = tf_at(x);
+    problem_.template dynamics<double>(xs, us, ps, t0 + structure_.points[pt].tau * (tf - t0), xdot);
+    return xdot;
+  }
+
+ private:
+  using Jet = ad::Dual<double, W>;
+  using Jet2 = ad::Dual2<W>;
+  using JetB = ad::Dual<double, Wb>;
+  using Jet2B = ad::Dual2<Wb>;
+
+  // ---- the user's functions as node and boundary terms ----------------------
+  // Node term variables: z = [x (nx), u (nu), p (np), t0, tf (nt = 2 only)].
+  template <class T>
+  void split_node(const T* z, Vec<T, nx>& x, Vec<T, nu>& u, Vec<T, np>& p, T& t0, T& tf) const {
+    for (int k = 0; k < nx; ++k) x(k) = z[k];
+    for (int k = 0; k < nu; ++k) u(k) = z[nx + k];
+    for (int k = 0; k < np; ++k) p(k) = z[nx + nu + k];
+    if constexpr (nt == 2) {
+      t0 = z[nx + nu + np];
+      tf = z[nx + nu + np + 1];
+    } else {
+      t0 = T(t0_fixed_);
+      tf = T(tf_fixed_);
+    }
+  }
+
+  /// out = [(tf - t0) f (nx), path c (nc)].
+  template <class T>
+  void node_constraints(const T* z, double tau, T* out) const {
+    Vec<T, nx> x, xdot;
+    Vec<T, nu> u;
+    Vec<T, np> p;
+    T t0, tf;
+    split_node(z, x, u, p, t0, tf);
+    const T dt = tf - t0;
+    const T t = t0 + tau * dt;
+    problem_.template dynamics<T>(x, u, p, t, xdot);
+    for (int k = 0; k < nx; ++k) out[k] = dt * xdot(k);
+    if constexpr (nc > 0) {
+      Vec<T, nc> c;
+      problem_.template path<T>(x, u, p, t, c);
+      for (int j = 0; j < nc; ++j) out[nx + j] = c(j);
+    }
+  }
+
+  /// (tf - t0) L(x, u, p, t).
+  template <class T>
+  T node_cost(const T* z, double tau) const {
+    Vec<T, nx> x;
+    Vec<T, nu> u;
+    Vec<T, np> p;
+    T t0, tf;
+    split_node(z, x, u, p, t0, tf);
+    const T dt = tf - t0;
+    return dt * problem_.template running_cost<T>(x, u, p, t0 + tau * dt);
+  }
+
+  // Boundary term variables: zb = [x0 (nx), xf (nx), p (np), t0, tf (nt = 2 only)].
+  template <class T>
+  void split_boundary(const T* z, Vec<T, nx>& x0, Vec<T, nx>& xf, Vec<T, np>& p, T& t0,
+                      T& tf) const {
+    for (int k = 0; k < nx; ++k) {
+      x0(k) = z[k];
+      xf(k) = z[nx + k];
+    }
+    for (int k = 0; k < np; ++k) p(k) = z[2 * nx + k];
+    if constexpr (nt == 2) {
+      t0 = z[2 * nx + np];
+      tf = z[2 * nx + np + 1];
+    } else {
+      t0 = T(t0_fixed_);
+      tf = T(tf_fixed_);
+    }
+  }
+  template <class T>
+  T boundary_cost(const T* z) const {
+    Vec<T, nx> x0, xf;
+    Vec<T, np> p;
+    T t0, tf;
+    split_boundary(z, x0, xf, p, t0, tf);
+    return problem_.template terminal_cost<T>(x0, xf, t0, tf, p);
+  }
+  template <class T>
+  void boundary_constraints(const T* z, T* out) const {
+    if constexpr (nb > 0) {
+      Vec<T, nx> x0, xf;
+      Vec<T, np> p;
+      T t0, tf;
+      split_boundary(z, x0, xf, p, t0, tf);
+      Vec<T, nb> b;
+      problem_.template boundary<T>(x0, xf, t0, tf, p, b);
+      for (int j = 0; j < nb; ++j) out[j] = b(j);
+    }
+  }
+
+  // ---- loading local variables from the global point --------------------------
+  static double seed(double v, int, double*) { return v; }
+  template <int N>
+  static ad::Dual<double, N> seed(double v, int i, ad::Dual<double, N>*) {
+    return ad::Dual<double, N>(v, i);
+  }
+  template <int N>
+  static ad::Dual2<N> seed(double v, int i, ad::Dual2<N>*) {
+    return ad::Dual2<N>(ad::Dual<double, N>(v, i), i);
+  }
+  template <int N>
+  static ad::SparsityScalar<N> seed(double v, int i, ad::SparsityScalar<N>*) {
+    return ad::SparsityScalar<N>::variable(v, i);
+  }
+
+  template <class T>
+  void load_node(const double* x, int ci, T* z) const {
+    const auto& g = node_globals_[ci];
+    for (int a = 0; a < W; ++a) {
+      const double v = g[a] >= 0 ? x[g[a]] : (a == W - 1 ? tf_fixed_ : t0_fixed_);
+      z[a] = seed(v, a, static_cast<T*>(nullptr));
+    }
+  }
+  template <class T>
+  void load_boundary(const double* x, T* z) const {
+    for (int a = 0; a < Wb; ++a) {
+      const Index g = boundary_globals_[a];
+      const double v = g >= 0 ? x[g] : (a == Wb - 1 ? tf_fixed_ : t0_fixed_);
+      z[a] = seed(v, a, static_cast<T*>(nullptr));
+    }
+  }
+
+  const double* unscale(std::span<const double> xs) {
+    for (Index j = 0; j < variables(); ++j) scratch_x_[j] = xs[j] * var_scale_[j];
+    return scratch_x_.data();
+  }
+
+  // ---- setup ------------------------------------------------------------------
+  void validate_bounds_and_scales() {
+    auto check_pair = [](double lo, double hi, const char* what, int i) {
+      TIDE_CHECK(!std::isnan(lo) && !std::isnan(hi), BoundsError,
+                 "bounds: " << what << "[" << i << "] has a NaN bound (lower " << lo << ", upper "
+                            << hi << ")");
+      TIDE_CHECK(lo <= hi, BoundsError,
+                 "bounds: " << what << "[" << i << "] has lower bound " << lo
+                            << " above its upper bound " << hi << "; expected lower <= upper");
+    };
+    auto check_vec = [&](const auto& lo, const auto& hi, const char* what) {
+      for (int i = 0; i < lo.size(); ++i) check_pair(lo(i), hi(i), what, i);
+    };
+    check_vec(bounds_.x_lower, bounds_.x_upper, "state x");
+    check_vec(bounds_.x0_lower, bounds_.x0_upper, "initial state x0");
+    check_vec(bounds_.xf_lower, bounds_.xf_upper, "final state xf");
+    check_vec(bounds_.u_lower, bounds_.u_upper, "control u");
+    check_vec(bounds_.p_lower, bounds_.p_upper, "parameter p");
+    check_vec(bounds_.path_lower, bounds_.path_upper, "path constraint");
+    check_vec(bounds_.boundary_lower, bounds_.boundary_upper, "boundary constraint");
+    check_pair(bounds_.t0_lower, bounds_.t0_upper, "initial time t0", 0);
+    check_pair(bounds_.tf_lower, bounds_.tf_upper, "final time tf", 0);
+    for (int k = 0; k < nx; ++k) {
+      TIDE_CHECK(std::max(bounds_.x_lower(k), bounds_.x0_lower(k)) <=
+                     std::min(bounds_.x_upper(k), bounds_.x0_upper(k)),
+                 BoundsError,
+                 "bounds: initial state x0[" << k << "] bounds [" << bounds_.x0_lower(k) << ", "
+                                             << bounds_.x0_upper(k)
+                                             << "] do not intersect the state bounds ["
+                                             << bounds_.x_lower(k) << ", " << bounds_.x_upper(k) << "]");
+      TIDE_CHECK(std::max(bounds_.x_lower(k), bounds_.xf_lower(k)) <=
+                     std::min(bounds_.x_upper(k), bounds_.xf_upper(k)),
+                 BoundsError,
+                 "bounds: final state xf[" << k << "] bounds [" << bounds_.xf_lower(k) << ", "
+                                           << bounds_.xf_upper(k)
+                                           << "] do not intersect the state bounds ["
+                                           << bounds_.x_lower(k) << ", " << bounds_.x_upper(k) << "]");
+    }
+    if constexpr (nt == 0) {
+      TIDE_CHECK(!bounds_.initial_time_free() && !bounds_.final_time_free(), BoundsError,
+                 "bounds: the problem declares fixed_horizon = true but t0 in ["
+                     << bounds_.t0_lower << ", " << bounds_.t0_upper << "], tf in ["
+                     << bounds_.tf_lower << ", " << bounds_.tf_upper
+                     << "] are not both fixed; remove fixed_horizon or fix the times");
+    }
+    TIDE_CHECK(bounds_.t0_upper < bounds_.tf_lower ||
+                   (bounds_.initial_time_free() || bounds_.final_time_free()),
+               BoundsError,
+               "bounds: fixed horizon t0 = " << bounds_.t0_lower << ", tf = " << bounds_.tf_lower
+                                             << "; expected t0 < tf");
+    t0_fixed_ = bounds_.t0_lower;
+    tf_fixed_ = bounds_.tf_lower;
+    auto check_scale = [](double s, const char* what, int i) {
+      TIDE_CHECK(std::isfinite(s) && s > 0, BoundsError,
+                 "scales: " << what << "[" << i << "] = " << s << "; expected a positive finite scale");
+    };
+    for (int k = 0; k < nx; ++k) check_scale(scales_.x(k), "state", k);
+    for (int k = 0; k < nu; ++k) check_scale(scales_.u(k), "control", k);
+    for (int k = 0; k < np; ++k) check_scale(scales_.p(k), "parameter", k);
+    for (int k = 0; k < nc; ++k) check_scale(scales_.path(k), "path constraint", k);
+    for (int k = 0; k < nb; ++k) check_scale(scales_.boundary(k), "boundary constraint", k);
+    check_scale(scales_.time, "time", 0);
+    check_scale(scales_.objective, "objective", 0);
+  }
+
+  void build_index_maps() {
+    for (int pt = 0; pt < layout_.points(); ++pt) {
+      if (!structure_.points[pt].has_control) continue;
+      colloc_.push_back(pt);
+      tau_.push_back(structure_.points[pt].tau);
+      weights_.push_back(structure_.quadrature_weights[pt]);
+      std::array<Index, W> g{};
+      for (int k = 0; k < nx; ++k) g[k] = layout_.x(pt) + k;
+      for (int k = 0; k < nu; ++k) g[nx + k] = layout_.u(pt) + k;
+      for (int k = 0; k < np; ++k) g[nx + nu + k] = layout_.p() + k;
+      if constexpr (nt == 2) {
+        g[nx + nu + np] = layout_.t0();
+        g[nx + nu + np + 1] = layout_.tf();
+      }
+      node_globals_.push_back(g);
+    }
+    for (int k = 0; k < nx; ++k) {
+      boundary_globals_[k] = layout_.x(0) + k;
+      boundary_globals_[nx + k] = layout_.x(layout_.points() - 1) + k;
+    }
+    for (int k = 0; k < np; ++k) boundary_globals_[2 * nx + k] = layout_.p() + k;
+    if constexpr (nt == 2) {
+      boundary_globals_[2 * nx + np] = layout_.t0();
+      boundary_globals_[2 * nx + np + 1] = layout_.tf();
+    }
+    // Which defects each collocation node's dynamics enter, with which coefficient.
+    std::vector<int> ci_of_point(static_cast<std::size_t>(layout_.points()), -1);
+    for (int ci = 0; ci < collocation_count(); ++ci) ci_of_point[colloc_[ci]] = ci;
+    std::vector<std::vector<std::pair<int, double>>> per_node(colloc_.size());
+    for (std::size_t e = 0; e < structure_.defects.size(); ++e)
+      for (auto [pt, b] : structure_.defects[e].nodes) {
+        TIDE_ASSERT(ci_of_point[pt] >= 0);
+        per_node[ci_of_point[pt]].emplace_back(static_cast<int>(e), b);
+      }
+    node_defect_offset_.push_back(0);
+    for (auto& list : per_node) {
+      node_defects_.insert(node_defects_.end(), list.begin(), list.end());
+      node_defect_offset_.push_back(static_cast<Index>(node_defects_.size()));
+    }
+    const Index n_defect_rows = static_cast<Index>(structure_.defects.size()) * nx;
+    path_base_ = n_defect_rows;
+    boundary_base_ = path_base_ + collocation_count() * nc;
+    m_ = boundary_base_ + nb;
+  }
+
+  void build_scales() {
+    const Index n = layout_.variables();
+    var_scale_.assign(static_cast<std::size_t>(n), 1.0);
+    x_lower_.assign(static_cast<std::size_t>(n), -ocp::infinity);
+    x_upper_.assign(static_cast<std::size_t>(n), ocp::infinity);
+    const int last = layout_.points() - 1;
+    for (int pt = 0; pt < layout_.points(); ++pt) {
+      for (int k = 0; k < nx; ++k) {
+        const Index j = layout_.x(pt) + k;
+        var_scale_[j] = scales_.x(k);
+        double lo = bounds_.x_lower(k), hi = bounds_.x_upper(k);
+        if (pt == 0) lo = std::max(lo, bounds_.x0_lower(k)), hi = std::min(hi, bounds_.x0_upper(k));
+        if (pt == last)
+          lo = std::max(lo, bounds_.xf_lower(k)), hi = std::min(hi, bounds_.xf_upper(k));
+        x_lower_[j] = lo;
+        x_upper_[j] = hi;
+      }
+      if (layout_.u(pt) >= 0)
+        for (int k = 0; k < nu; ++k) {
+          const Index j = layout_.u(pt) + k;
+          var_scale_[j] = scales_.u(k);
+          x_lower_[j] = bounds_.u_lower(k);
+          x_upper_[j] = bounds_.u_upper(k);
+        }
+    }
+    for (int k = 0; k < np; ++k) {
+      var_scale_[layout_.p() + k] = scales_.p(k);
+      x_lower_[layout_.p() + k] = bounds_.p_lower(k);
+      x_upper_[layout_.p() + k] = bounds_.p_upper(k);
+    }
+    if (layout_.t0() >= 0) {
+      var_scale_[layout_.t0()] = scales_.time;
+      x_lower_[layout_.t0()] = bounds_.t0_lower;
+      x_upper_[layout_.t0()] = bounds_.t0_upper;
+    }
+    if (layout_.tf() >= 0) {
+      var_scale_[layout_.tf()] = scales_.time;
+      x_lower_[layout_.tf()] = bounds_.tf_lower;
+      x_upper_[layout_.tf()] = bounds_.tf_upper;
+    }
+    row_scale_.assign(static_cast<std::size_t>(m_), 1.0);
+    g_lower_.assign(static_cast<std::size_t>(m_), 0.0);
+    g_upper_.assign(static_cast<std::size_t>(m_), 0.0);
+    for (std::size_t e = 0; e < structure_.defects.size(); ++e)
+      for (int k = 0; k < nx; ++k) row_scale_[e * nx + k] = scales_.x(k);
+    for (int ci = 0; ci < collocation_count(); ++ci)
+      for (int j = 0; j < nc; ++j) {
+        row_scale_[path_row(ci, j)] = scales_.path(j);
+        g_lower_[path_row(ci, j)] = bounds_.path_lower(j);
+        g_upper_[path_row(ci, j)] = bounds_.path_upper(j);
+      }
+    for (int j = 0; j < nb; ++j) {
+      row_scale_[boundary_row(j)] = scales_.boundary(j);
+      g_lower_[boundary_row(j)] = bounds_.boundary_lower(j);
+      g_upper_[boundary_row(j)] = bounds_.boundary_upper(j);
+    }
+  }
+
+  void make_initial_point(const ocp::Guess& guess) {
+    TIDE_CHECK(static_cast<bool>(guess.trajectory), SizeError,
+               "guess: no trajectory function; use Guess::linear, Guess::from_function or a solution");
+    TIDE_CHECK(guess.p.size() == np, SizeError,
+               "guess: parameter vector has " << guess.p.size() << " entries; expected np = " << np);
+    TIDE_CHECK(std::isfinite(guess.t0) && std::isfinite(guess.tf) && guess.tf > guess.t0,
+               BoundsError,
+               "guess: times t0 = " << guess.t0 << ", tf = " << guess.tf
+                                    << "; expected finite times with tf > t0");
+    const double t0 = bounds_.initial_time_free() ? guess.t0 : t0_fixed_;
+    const double tf = bounds_.final_time_free() ? guess.tf : tf_fixed_;
+    TIDE_CHECK(tf > t0, BoundsError,
+               "guess: horizon from t0 = " << t0 << " to tf = " << tf << "; expected tf > t0");
+    initial_.assign(static_cast<std::size_t>(layout_.variables()), 0.0);
+    VectorXd xg(nx), ug(nu);
+    for (int pt = 0; pt < layout_.points(); ++pt) {
+      const double tg = guess.t0 + structure_.points[pt].tau * (guess.tf - guess.t0);
+      xg.setZero();
+      ug.setZero();
+      guess.trajectory(tg, xg, ug);
+      TIDE_CHECK(xg.size() == nx, SizeError,
+                 "guess: state at t = " << tg << " has " << xg.size() << " entries; expected nx = " << nx);
+      TIDE_CHECK(ug.size() == nu, SizeError,
+                 "guess: control at t = " << tg << " has " << ug.size() << " entries; expected nu = " << nu);
+      for (int k = 0; k < nx; ++k) initial_[layout_.x(pt) + k] = xg(k);
+      if (layout_.u(pt) >= 0)
+        for (int k = 0; k < nu; ++k) initial_[layout_.u(pt) + k] = ug(k);
+    }
+    for (int k = 0; k < np; ++k) initial_[layout_.p() + k] = guess.p(k);
+    if (layout_.t0() >= 0) initial_[layout_.t0()] = t0;
+    if (layout_.tf() >= 0) initial_[layout_.tf()] = tf;
+    for (Index j = 0; j < layout_.variables(); ++j)
+      TIDE_CHECK(std::isfinite(initial_[j]), NonFiniteError,
+                 "guess: variable " << j << " is " << initial_[j] << "; expected a finite value");
+  }
+
+  void check_finite_at_guess() const {
+    const double* x = initial_.data();
+    std::array<double, W> z;
+    std::array<double, nout> out;
+    for (int ci = 0; ci < collocation_count(); ++ci) {
+      load_node(x, ci, z.data());
+      node_constraints<double>(z.data(), tau_[ci], out.data());
+      for (int o = 0; o < nout; ++o)
+        TIDE_CHECK(std::isfinite(out[o]), NonFiniteError,
+                   (o < nx ? "dynamics" : "path") << " returned " << out[o] << " in component "
+                       << (o < nx ? o : o - nx) << " at node " << ci << " (t = "
+                       << t0_fixed_ + tau_[ci] * (tf_fixed_ - t0_fixed_)
+                       << " for a fixed horizon) of the initial guess; expected a finite value");
+      if constexpr (has_running_cost) {
+        const double c = node_cost<double>(z.data(), tau_[ci]);
+        TIDE_CHECK(std::isfinite(c), NonFiniteError,
+                   "running_cost returned " << c << " at node " << ci
+                                            << " of the initial guess; expected a finite value");
+      }
+    }
+    std::array<double, Wb> zb;
+    load_boundary(x, zb.data());
+    if constexpr (nb > 0) {
+      std::array<double, nb> b;
+      boundary_constraints<double>(zb.data(), b.data());
+      for (int j = 0; j < nb; ++j)
+        TIDE_CHECK(std::isfinite(b[j]), NonFiniteError,
+                   "boundary returned " << b[j] << " in component " << j
+                                        << " at the initial guess; expected a finite value");
+    }
+    if constexpr (has_terminal_cost) {
+      const double c = boundary_cost<double>(zb.data());
+      TIDE_CHECK(std::isfinite(c), NonFiniteError,
+                 "terminal_cost returned " << c << " at the initial guess; expected a finite value");
+    }
+  }
+
+  /// Structural patterns of the node and boundary terms, found with the
+  /// sparsity scalar at every node of the guess and at random points inside
+  /// the bounds (so that value-dependent branches are covered), then the
+  /// global patterns and scatter maps.
+  void build_patterns() {
+    using S = ad::SparsityScalar<W>;
+    using SB = ad::SparsityScalar<Wb>;
+    std::array<std::bitset<W>, nout> jac_local{};
+    std::bitset<W> cost_local;
+    std::array<std::bitset<W>, W> hess_local{};
+    std::array<std::bitset<Wb>, (nb > 0 ? nb : 1)> bjac_local{};
+    std::bitset<Wb> bcost_local;
+    std::array<std::bitset<Wb>, Wb> bhess_local{};
+
+    std::mt19937_64 rng(20261213);
+    std::vector<double> sample(initial_);
+    auto record_nodes = [&](const double* x) {
+      std::array<S, W> z;
+      std::array<S, nout> out;
+      for (int ci = 0; ci < collocation_count(); ++ci) {
+        load_node(x, ci, z.data());
+        node_constraints<S>(z.data(), tau_[ci], out.data());
+        for (int o = 0; o < nout; ++o) {
+          jac_local[o] |= out[o].deps();
+          for (int a = 0; a < W; ++a)
+            for (int b = 0; b < W; ++b)
+              if (out[o].hessian_pair(a, b)) hess_local[a][b] = true;
+        }
+        if constexpr (has_running_cost) {
+          const S c = node_cost<S>(z.data(), tau_[ci]);
+          cost_local |= c.deps();
+          for (int a = 0; a < W; ++a)
+            for (int b = 0; b < W; ++b)
+              if (c.hessian_pair(a, b)) hess_local[a][b] = true;
+        }
+      }
+      std::array<SB, Wb> zb;
+      load_boundary(x, zb.data());
+      if constexpr (nb > 0) {
+        std::array<SB, nb> b;
+        boundary_constraints<SB>(zb.data(), b.data());
+        for (int j = 0; j < nb; ++j) {
+          bjac_local[j] |= b[j].deps();
+          for (int a = 0; a < Wb; ++a)
+            for (int c = 0; c < Wb; ++c)
+              if (b[j].hessian_pair(a, c)) bhess_local[a][c] = true;
+        }
+      }
+      if constexpr (has_terminal_cost) {
+        const SB c = boundary_cost<SB>(zb.data());
+        bcost_local |= c.deps();
+        for (int a = 0; a < Wb; ++a)
+          for (int b = 0; b < Wb; ++b)
+            if (c.hessian_pair(a, b)) bhess_local[a][b] = true;
+      }
+    };
+    record_nodes(initial_.data());
+    for (int trial = 0; trial < 2; ++trial) {
+      for (Index j = 0; j < layout_.variables(); ++j) {
+        const double lo = x_lower_[j], hi = x_upper_[j];
+        std::uniform_real_distribution<double> u01(0.0, 1.0);
+        const double r = u01(rng);
+        if (std::isfinite(lo) && std::isfinite(hi)) sample[j] = lo + r * (hi - lo);
+        else sample[j] = initial_[j] + (2 * r - 1) * var_scale_[j];
+      }
+      record_nodes(sample.data());
+    }
+
+    // Jacobian: constant defect part + node blocks + boundary block.
+    std::vector<std::pair<Index, Index>> entries;
+    for (std::size_t e = 0; e < structure_.defects.size(); ++e)
+      for (auto [pt, a] : structure_.defects[e].states)
+        for (int k = 0; k < nx; ++k)
+          if (a != 0) entries.emplace_back(static_cast<Index>(e) * nx + k, layout_.x(pt) + k);
+    for (int ci = 0; ci < collocation_count(); ++ci) {
+      const auto& g = node_globals_[ci];
+      for (int o = 0; o < nout; ++o)
+        for (int a = 0; a < W; ++a) {
+          if (!jac_local[o][a] || g[a] < 0) continue;
+          if (o < nx) {
+            for (Index k = node_defect_offset_[ci]; k < node_defect_offset_[ci + 1]; ++k)
+              entries.emplace_back(node_defects_[k].first * nx + o, g[a]);
+          } else {
+            entries.emplace_back(path_row(ci, o - nx), g[a]);
+          }
+        }
+    }
+    for (int j = 0; j < nb; ++j)
+      for (int a = 0; a < Wb; ++a)
+        if (bjac_local[j][a] && boundary_globals_[a] >= 0)
+          entries.emplace_back(boundary_row(j), boundary_globals_[a]);
+    jacobian_ = sparse::Pattern(m_, layout_.variables(), std::move(entries));
+
+    auto jscale = [&](Index r, Index c) { return var_scale_[c] / row_scale_[r]; };
+    jacobian_constant_.assign(static_cast<std::size_t>(jacobian_.nonzeros()), 0.0);
+    for (std::size_t e = 0; e < structure_.defects.size(); ++e)
+      for (auto [pt, a] : structure_.defects[e].states)
+        for (int k = 0; k < nx; ++k) {
+          if (a == 0) continue;
+          const Index r = static_cast<Index>(e) * nx + k, c = layout_.x(pt) + k;
+          jacobian_constant_[jacobian_.find(r, c)] += a * jscale(r, c);
+        }
+    for (int ci = 0; ci < collocation_count(); ++ci) {
+      const auto& g = node_globals_[ci];
+      jac_nodes_.begin_term();
+      for (int o = 0; o < nout; ++o)
+        for (int a = 0; a < W; ++a) {
+          if (!jac_local[o][a] || g[a] < 0) continue;
+          if (o < nx) {
+            for (Index k = node_defect_offset_[ci]; k < node_defect_offset_[ci + 1]; ++k) {
+              const Index r = node_defects_[k].first * nx + o;
+              jac_nodes_.add(o * W + a, jacobian_.find(r, g[a]),
+                             node_defects_[k].second * jscale(r, g[a]));
+            }
+          } else {
+            const Index r = path_row(ci, o - nx);
+            jac_nodes_.add(o * W + a, jacobian_.find(r, g[a]), jscale(r, g[a]));
+          }
+        }
+    }
+    jac_nodes_.finish();
+    jac_boundary_.begin_term();
+    for (int j = 0; j < nb; ++j)
+      for (int a = 0; a < Wb; ++a)
+        if (bjac_local[j][a] && boundary_globals_[a] >= 0) {
+          const Index r = boundary_row(j), c = boundary_globals_[a];
+          jac_boundary_.add(j * Wb + a, jacobian_.find(r, c), jscale(r, c));
+        }
+    jac_boundary_.finish();
+
+    // Gradient of the objective (dense vector; entries scaled by s_z / s_f).
+    for (int ci = 0; ci < collocation_count(); ++ci) {
+      grad_nodes_.begin_term();
+      const auto& g = node_globals_[ci];
+      for (int a = 0; a < W; ++a)
+        if (cost_local[a] && g[a] >= 0)
+          grad_nodes_.add(a, g[a], weights_[ci] * var_scale_[g[a]] / scales_.objective);
+    }
+    grad_nodes_.finish();
+    grad_boundary_.begin_term();
+    for (int a = 0; a < Wb; ++a)
+      if (bcost_local[a] && boundary_globals_[a] >= 0)
+        grad_boundary_.add(a, boundary_globals_[a],
+                           var_scale_[boundary_globals_[a]] / scales_.objective);
+    grad_boundary_.finish();
+
+    // Hessian of the Lagrangian, lower triangle, entries scaled by s_zi s_zj.
+    auto symmetric = [](auto& h, int n) {
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b)
+          if (h[a][b]) h[b][a] = true;
+    };
+    symmetric(hess_local, W);
+    symmetric(bhess_local, Wb);
+    std::vector<std::pair<Index, Index>> hentries;
+    for (int ci = 0; ci < collocation_count(); ++ci) {
+      const auto& g = node_globals_[ci];
+      for (int a = 0; a < W; ++a)
+        for (int b = 0; b <= a; ++b)
+          if (hess_local[a][b] && g[a] >= 0 && g[b] >= 0)
+            hentries.emplace_back(std::max(g[a], g[b]), std::min(g[a], g[b]));
+    }
+    for (int a = 0; a < Wb; ++a)
+      for (int b = 0; b <= a; ++b) {
+        const Index ga = boundary_globals_[a], gb = boundary_globals_[b];
+        if (bhess_local[a][b] && ga >= 0 && gb >= 0)
+          hentries.emplace_back(std::max(ga, gb), std::min(ga, gb));
+      }
+    hessian_ = sparse::Pattern(layout_.variables(), layout_.variables(), std::move(hentries));
+    for (int ci = 0; ci < collocation_count(); ++ci) {
+      const auto& g = node_globals_[ci];
+      hess_nodes_.begin_term();
+      for (int a = 0; a < W; ++a)
+        for (int b = 0; b <= a; ++b)
+          if (hess_local[a][b] && g[a] >= 0 && g[b] >= 0)
+            hess_nodes_.add(a * W + b, hessian_.find(std::max(g[a], g[b]), std::min(g[a], g[b])),
+                            var_scale_[g[a]] * var_scale_[g[b]]);
+    }
+    hess_nodes_.finish();
+    hess_boundary_.begin_term();
+    for (int a = 0; a < Wb; ++a)
+      for (int b = 0; b <= a; ++b) {
+        const Index ga = boundary_globals_[a], gb = boundary_globals_[b];
+        if (bhess_local[a][b] && ga >= 0 && gb >= 0)
+          hess_boundary_.add(a * Wb + b, hessian_.find(std::max(ga, gb), std::min(ga, gb)),
+                             var_scale_[ga] * var_scale_[gb]);
+      }
+    hess_boundary_.finish();
+  }
+
+  P problem_;
+  Method method_;
+  Mesh mesh_;
+  transcription::Structure structure_;
+  transcription::Layout layout_;
+  ocp::Bounds<P> bounds_;
+  ocp::Scales<P> scales_;
+  double t0_fixed_ = 0, tf_fixed_ = 1;
+  Index m_ = 0, path_base_ = 0, boundary_base_ = 0;
+
+  std::vector<int> colloc_;        // point index of each collocation node
+  std::vector<double> tau_, weights_;
+  std::vector<std::array<Index, W>> node_globals_;
+  std::array<Index, Wb> boundary_globals_{};
+  std::vector<std::pair<int, double>> node_defects_;  // (defect, coefficient) per node
+  std::vector<Index> node_defect_offset_;
+
+  std::vector<double> var_scale_, row_scale_, x_lower_, x_upper_, g_lower_, g_upper_, initial_;
+  std::vector<double> scratch_x_;
+
+  sparse::Pattern jacobian_, hessian_;
+  std::vector<double> jacobian_constant_;
+  sparse::ScatterMap jac_nodes_, jac_boundary_, grad_nodes_, grad_boundary_, hess_nodes_,
+      hess_boundary_;
+};
+
+}  // namespace tide::nlp

@@ -1,0 +1,100 @@
+/// @file mesh.hpp
+/// @brief Meshes of the normalised horizon tau in [0, 1]: interval breakpoints
+/// and, for the pseudospectral method, the number of collocation nodes per interval.
+///
+/// Layer: transcription (uses core).
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "tide/core/error.hpp"
+
+namespace tide::transcription {
+
+/// Intervals of the normalised horizon tau in [0, 1] (t = t0 + tau (tf - t0)).
+/// For trapezoidal and Hermite-Simpson each interval is one segment and
+/// `nodes` is ignored; for Radau, nodes[k] is the number of LGR collocation
+/// nodes (polynomial degree) of interval k.
+class Mesh {
+ public:
+  /// K equal intervals with n nodes each.
+  static Mesh uniform(int intervals, int nodes_per_interval = 4) {
+    TIDE_CHECK(intervals >= 1, MeshError,
+               "mesh: number of intervals is " << intervals << "; expected at least 1");
+    std::vector<double> fractions(static_cast<std::size_t>(intervals), 1.0 / intervals);
+    return from_fractions(fractions, std::vector<int>(fractions.size(), nodes_per_interval));
+  }
+
+  /// Intervals of the given relative lengths (positive, summing to 1 within 1e-12)
+  /// and nodes per interval (one entry each, or a single entry for all).
+  static Mesh from_fractions(const std::vector<double>& fractions, std::vector<int> nodes) {
+    TIDE_CHECK(!fractions.empty(), MeshError, "mesh: no intervals given; expected at least one");
+    if (nodes.size() == 1 && fractions.size() > 1) nodes.assign(fractions.size(), nodes[0]);
+    TIDE_CHECK(nodes.size() == fractions.size(), MeshError,
+               "mesh: " << fractions.size() << " interval fractions but " << nodes.size()
+                        << " node counts; expected one node count per interval");
+    std::vector<double> breakpoints{0.0};
+    double sum = 0.0;
+    for (std::size_t k = 0; k < fractions.size(); ++k) {
+      TIDE_CHECK(std::isfinite(fractions[k]) && fractions[k] > 0.0, MeshError,
+                 "mesh: interval " << k << " has fraction " << fractions[k]
+                                   << "; expected a positive, finite length (empty or negative "
+                                      "intervals are not allowed)");
+      TIDE_CHECK(nodes[k] >= 1, MeshError,
+                 "mesh: interval " << k << " has " << nodes[k]
+                                   << " nodes; expected at least 1 collocation node");
+      sum += fractions[k];
+      breakpoints.push_back(sum);
+    }
+    TIDE_CHECK(std::abs(sum - 1.0) <= 1e-12, MeshError,
+               "mesh: interval fractions sum to " << sum << "; expected 1 (within 1e-12)");
+    breakpoints.back() = 1.0;
+    return Mesh(std::move(breakpoints), std::move(nodes));
+  }
+
+  /// Breakpoints 0 = tau_0 < tau_1 < ... < tau_K = 1 and nodes per interval.
+  static Mesh from_breakpoints(const std::vector<double>& breakpoints, std::vector<int> nodes) {
+    TIDE_CHECK(breakpoints.size() >= 2, MeshError,
+               "mesh: " << breakpoints.size() << " breakpoints; expected at least 2");
+    TIDE_CHECK(breakpoints.front() == 0.0 && breakpoints.back() == 1.0, MeshError,
+               "mesh: breakpoints run from " << breakpoints.front() << " to " << breakpoints.back()
+                                             << "; expected 0 to 1");
+    std::vector<double> fractions;
+    for (std::size_t k = 0; k + 1 < breakpoints.size(); ++k)
+      fractions.push_back(breakpoints[k + 1] - breakpoints[k]);
+    double sum = 0;
+    for (double f : fractions) sum += f;
+    for (double& f : fractions) f /= sum;  // removes rounding only: sum is 1 up to rounding here
+    return from_fractions(fractions, std::move(nodes));
+  }
+
+  int intervals() const { return static_cast<int>(nodes_.size()); }
+  double breakpoint(int k) const { return breakpoints_[static_cast<std::size_t>(k)]; }
+  double length(int k) const { return breakpoint(k + 1) - breakpoint(k); }
+  int nodes(int k) const { return nodes_[static_cast<std::size_t>(k)]; }
+  const std::vector<double>& breakpoints() const { return breakpoints_; }
+  const std::vector<int>& node_counts() const { return nodes_; }
+
+  /// Every interval split in two halves, node counts kept (for refinement studies).
+  Mesh bisected() const {
+    std::vector<double> fr;
+    std::vector<int> nd;
+    for (int k = 0; k < intervals(); ++k) {
+      fr.insert(fr.end(), 2, length(k) / 2);
+      nd.insert(nd.end(), 2, nodes(k));
+    }
+    double sum = 0;
+    for (double f : fr) sum += f;
+    for (double& f : fr) f /= sum;
+    return from_fractions(fr, nd);
+  }
+
+ private:
+  Mesh(std::vector<double> breakpoints, std::vector<int> nodes)
+      : breakpoints_(std::move(breakpoints)), nodes_(std::move(nodes)) {}
+  std::vector<double> breakpoints_;
+  std::vector<int> nodes_;
+};
+
+}  // namespace tide::transcription

@@ -1,0 +1,75 @@
+# Test suite: one GoogleTest executable per folder of tests/ (mirroring
+# include/tide/ and examples/), built from every *_test.cpp in it.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where the public reference data lives (read by tests only, never copied).
+set(TIDE_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of the public NREL 5 MW / OC3 reference data used by tests")
+
+function(tide_add_test_folder folder)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  string(REPLACE "/" "_" target_suffix ${folder})
+  set(target tide_${target_suffix}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE tide::tide GTest::gtest GTest::gtest_main GTest::gmock
+                        tide_project_warnings ${ARGN})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    TIDE_SHARED_DATA_DIR="${TIDE_SHARED_DATA_DIR}"
+    TIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TIDE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+endfunction()
+
+tide_add_test_folder(core)
+tide_add_test_folder(ad)
+tide_add_test_folder(transcription)
+tide_add_test_folder(sim)
+tide_add_test_folder(cmaes)
+if(TIDE_WITH_IPOPT)
+  tide_add_test_folder(ocp tide::ipopt)
+  tide_add_test_folder(nlp tide::ipopt)
+  tide_add_test_folder(sparse tide::ipopt)
+  tide_add_test_folder(ipopt tide::ipopt)
+  tide_add_test_folder(examples/classic tide::ipopt)
+  if(TARGET fowt_lib)
+    tide_add_test_folder(examples/fowt tide::ipopt fowt_lib)
+  endif()
+endif()
+
+# Every public header compiles on its own (one translation unit each).
+file(GLOB_RECURSE tide_public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/tide/*.hpp)
+set(header_sources "")
+foreach(header ${tide_public_headers})
+  string(MAKE_C_IDENTIFIER ${header} id)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/headers/${id}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n#include <${header}>\n")
+  list(APPEND header_sources ${source})
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/headers/main.cpp CONTENT "int main() { return 0; }\n")
+add_executable(tide_headers_alone ${header_sources} ${CMAKE_CURRENT_BINARY_DIR}/headers/main.cpp)
+target_link_libraries(tide_headers_alone PRIVATE tide_project_warnings)
+if(TIDE_WITH_IPOPT)
+  target_link_libraries(tide_headers_alone PRIVATE tide::ipopt)
+else()
+  target_link_libraries(tide_headers_alone PRIVATE tide::tide)
+endif()
+add_test(NAME headers.each_compiles_alone_and_links_twice COMMAND tide_headers_alone)
+
+# Packaging: install this build into a scratch prefix, then configure, build and
+# run a consumer project that uses find_package(tide CONFIG REQUIRED).
+if(TIDE_WITH_IPOPT)
+  add_test(NAME package.find_package_consumer
+    COMMAND ${CMAKE_COMMAND}
+      -DTIDE_BINARY_DIR=${PROJECT_BINARY_DIR}
+      -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package/consumer
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_work
+      -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+  set_tests_properties(package.find_package_consumer PROPERTIES TIMEOUT 600)
+endif()
