@@ -58,12 +58,12 @@ DerivativeCheckReport check_derivatives(N& nlp, const VectorXd& x, double sigma,
     H_in(hr[k], hc[k]) = 1;
   }
   VectorXd grad(n);
-  nlp.gradient(std::span<const double>(x.data(), n), grad);
+  nlp.gradient(std::span<const double>(x.data(), n), std::span<double>(grad.data(), n));
 
   // Gradient of the Lagrangian at a point (AD), for the Hessian check.
   auto lagrangian_gradient = [&](const VectorXd& xp) {
     VectorXd gf(n);
-    nlp.gradient(std::span<const double>(xp.data(), n), gf);
+    nlp.gradient(std::span<const double>(xp.data(), n), std::span<double>(gf.data(), n));
     std::vector<double> v(jr.size());
     nlp.jacobian_values(std::span<const double>(xp.data(), n), v);
     VectorXd gl = sigma * gf;
@@ -77,11 +77,11 @@ DerivativeCheckReport check_derivatives(N& nlp, const VectorXd& x, double sigma,
     const double step = h * std::max(1.0, std::abs(x[j]));
     xp[j] = x[j] + step;
     const double fp = nlp.objective(std::span<const double>(xp.data(), n));
-    nlp.constraint_values(std::span<const double>(xp.data(), n), gp);
+    nlp.constraint_values(std::span<const double>(xp.data(), n), std::span<double>(gp.data(), m));
     const VectorXd lp = lagrangian_gradient(xp);
     xp[j] = x[j] - step;
     const double fm = nlp.objective(std::span<const double>(xp.data(), n));
-    nlp.constraint_values(std::span<const double>(xp.data(), n), gm);
+    nlp.constraint_values(std::span<const double>(xp.data(), n), std::span<double>(gm.data(), m));
     const VectorXd lm = lagrangian_gradient(xp);
     xp[j] = x[j];
     report.gradient_max_error = std::max(report.gradient_max_error, err(grad[j], (fp - fm) / (2 * step)));

@@ -21,6 +21,7 @@
 #include <array>
 #include <bitset>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <random>
 #include <span>
@@ -727,7 +728,12 @@ class TranscribedNlp {
         if (std::isfinite(lo) && std::isfinite(hi)) sample[j] = lo + r * (hi - lo);
         else sample[j] = initial_[j] + (2 * r - 1) * var_scale_[j];
       }
-      record_nodes(sample.data());
+      // A model may reject points far from the guess (throw); such a sample adds
+      // nothing, the guess has been recorded already.
+      try {
+        record_nodes(sample.data());
+      } catch (const std::exception&) {
+      }
     }
 
     // Jacobian: constant defect part + node blocks + boundary block.
