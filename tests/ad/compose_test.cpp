@@ -1,0 +1,95 @@
+// compose(): a sub-model differentiated at its own width and chained into a
+// wide scalar gives the same values and derivatives as evaluating it wide.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tide/ad/ad.hpp"
+#include "tide/ad/compose.hpp"
+
+namespace {
+
+using tide::ad::Dual;
+using tide::ad::Dual2;
+using tide::ad::SparsityScalar;
+
+// A nonlinear sub-model of 3 inputs and 2 outputs.
+const auto submodel = [](const auto& y) {
+  using std::exp;
+  using std::sin;
+  using std::tanh;
+  using S = std::decay_t<decltype(y[0])>;
+  return std::array<S, 2>{tanh(0.3 * y[0] + y[1] * y[2]), exp(0.1 * y[0]) * sin(y[2]) + y[1]};
+};
+
+// Inner quantities of a wide (W = 5) function: each y depends on several z.
+template <class T>
+std::array<T, 3> inner(const std::array<T, 5>& z) {
+  using std::cos;
+  return {z[0] * z[1] + z[4], cos(z[2]) + 0.5 * z[3] * z[3], z[1] - z[4] * z[0]};
+}
+
+constexpr double kRoundoff = 1e-12;  // same operations reordered: agreement to rounding
+
+TEST(Compose, FirstOrderEqualsWideEvaluation) {
+  const std::array<double, 5> z0{0.3, -0.7, 1.1, 0.4, -0.2};
+  using D = Dual<double, 5>;
+  std::array<D, 5> z;
+  for (int i = 0; i < 5; ++i) z[i] = D(z0[i], i);
+  const auto y = inner(z);
+  const auto wide = submodel(y);
+  const auto composed = tide::ad::compose<3>(submodel, y);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(composed[k].a, wide[k].a, kRoundoff);
+    for (int b = 0; b < 5; ++b) EXPECT_NEAR(composed[k].v[b], wide[k].v[b], kRoundoff);
+  }
+}
+
+TEST(Compose, SecondOrderEqualsWideEvaluation) {
+  const std::array<double, 5> z0{0.3, -0.7, 1.1, 0.4, -0.2};
+  using D = Dual2<5>;
+  std::array<D, 5> z;
+  for (int i = 0; i < 5; ++i) z[i] = D(Dual<double, 5>(z0[i], i), i);
+  const auto y = inner(z);
+  const auto wide = submodel(y);
+  const auto composed = tide::ad::compose<3>(submodel, y);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(composed[k].a.a, wide[k].a.a, kRoundoff);
+    for (int a = 0; a < 5; ++a) {
+      EXPECT_NEAR(composed[k].a.v[a], wide[k].a.v[a], kRoundoff);
+      EXPECT_NEAR(composed[k].v[a].a, wide[k].v[a].a, kRoundoff);
+      for (int b = 0; b < 5; ++b) EXPECT_NEAR(composed[k].v[a].v[b], wide[k].v[a].v[b], kRoundoff);
+    }
+  }
+}
+
+TEST(Compose, DoubleIsPlainEvaluation) {
+  const std::array<double, 3> y{0.2, 0.5, -1.0};
+  const auto a = tide::ad::compose<3>(submodel, y);
+  const auto b = submodel(y);
+  EXPECT_EQ(a[0], b[0]);
+  EXPECT_EQ(a[1], b[1]);
+}
+
+TEST(Compose, SparsityCoversTheWidePatternAndKeepsTheValue) {
+  const std::array<double, 5> z0{0.3, -0.7, 1.1, 0.4, -0.2};
+  using S = SparsityScalar<5>;
+  std::array<S, 5> z;
+  for (int i = 0; i < 5; ++i) z[i] = S::variable(z0[i], i);
+  const auto y = inner(z);
+  const auto wide = submodel(y);
+  const auto composed = tide::ad::compose<3>(submodel, y);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_DOUBLE_EQ(composed[k].value(), wide[k].value());
+    for (int a = 0; a < 5; ++a) {
+      if (wide[k].depends_on(a)) EXPECT_TRUE(composed[k].depends_on(a));
+      for (int b = 0; b < 5; ++b)
+        if (wide[k].hessian_pair(a, b)) EXPECT_TRUE(composed[k].hessian_pair(a, b));
+    }
+  }
+  // Output 1 does not depend on z[3] (y[1] enters linearly, only through cos(z2) + z3^2/2 ... ).
+  // It does: y[1] = cos(z2) + z3^2/2. The exact local structure is kept: no pair (3, 0).
+  EXPECT_FALSE(composed[1].hessian_pair(3, 0));
+}
+
+}  // namespace
