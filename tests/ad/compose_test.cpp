@@ -82,13 +82,18 @@ TEST(Compose, SparsityCoversTheWidePatternAndKeepsTheValue) {
   for (int k = 0; k < 2; ++k) {
     EXPECT_DOUBLE_EQ(composed[k].value(), wide[k].value());
     for (int a = 0; a < 5; ++a) {
-      if (wide[k].depends_on(a)) EXPECT_TRUE(composed[k].depends_on(a));
-      for (int b = 0; b < 5; ++b)
-        if (wide[k].hessian_pair(a, b)) EXPECT_TRUE(composed[k].hessian_pair(a, b));
+      if (wide[k].depends_on(a)) {
+        EXPECT_TRUE(composed[k].depends_on(a));
+      }
+      for (int b = 0; b < 5; ++b) {
+        if (wide[k].hessian_pair(a, b)) {
+          EXPECT_TRUE(composed[k].hessian_pair(a, b));
+        }
+      }
     }
   }
-  // Output 1 does not depend on z[3] (y[1] enters linearly, only through cos(z2) + z3^2/2 ... ).
-  // It does: y[1] = cos(z2) + z3^2/2. The exact local structure is kept: no pair (3, 0).
+  // y[1] = cos(z2) + z3^2/2 enters output 1 linearly and z0 only through y[0], y[2],
+  // which output 1 does not touch: the composed pattern has no pair (3, 0).
   EXPECT_FALSE(composed[1].hessian_pair(3, 0));
 }
 

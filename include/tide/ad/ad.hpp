@@ -1,0 +1,12 @@
+/// @file ad.hpp
+/// @brief Umbrella header of the ad layer: dual numbers (first order and nested), their math
+///        functions, the sparsity-tracking scalar and the Eigen integration of both.
+///
+/// Layer: ad (uses core and Eigen/Core). See docs/math/duals.md.
+#pragma once
+
+#include <tide/ad/dual.hpp>
+#include <tide/ad/dual_math.hpp>
+#include <tide/ad/eigen.hpp>
+#include <tide/ad/sparsity.hpp>
+#include <tide/ad/compose.hpp>

@@ -1,0 +1,122 @@
+/// @file eigen.hpp
+/// @brief Eigen integration of the ad scalars: `Eigen::NumTraits` for `Dual<T, N>` and
+///        `SparsityScalar<N>`, and `Eigen::ScalarBinaryOpTraits` so that they mix with
+///        double (and a nested Dual with its inner Dual) in Eigen expressions.
+///
+/// Layer: ad (uses ad/dual.hpp, ad/dual_math.hpp, ad/sparsity.hpp and Eigen/Core). Only Eigen
+/// specialisations live here.
+///
+/// With it, `tide::Vec<Dual<double, 4>, 3>` (and matrices of duals, fixed or dynamic) work in
+/// model code: setZero(), element access, products, dot(), sum(), squaredNorm(), norm(), and
+/// products of double matrices with dual vectors. Math functions that Eigen calls on scalars
+/// (sqrt, abs, min, max, isfinite, ...) are found by argument-dependent lookup in tide::ad.
+/// As with any custom scalar, include this header before Eigen instantiates anything on a dual
+/// type (tide's headers do so; see include/tide/ad/ad.hpp).
+#pragma once
+
+#include <limits>
+
+#include <Eigen/Core>
+
+#include <tide/ad/dual.hpp>
+#include <tide/ad/dual_math.hpp>
+#include <tide/ad/sparsity.hpp>
+
+namespace Eigen {
+
+/// Numeric traits of a dual number: real, signed, not an integer, needs initialisation.
+/// Costs scale with the number of components (value + N derivatives) of the inner type.
+template <class T, int N>
+struct NumTraits<tide::ad::Dual<T, N>> : GenericNumTraits<tide::ad::Dual<T, N>> {
+  using Real = tide::ad::Dual<T, N>;
+  using NonInteger = tide::ad::Dual<T, N>;
+  using Nested = tide::ad::Dual<T, N>;
+  using Literal = tide::ad::Dual<T, N>;
+
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = (N + 1) * static_cast<int>(NumTraits<T>::ReadCost),
+    AddCost = (N + 1) * static_cast<int>(NumTraits<T>::AddCost),
+    MulCost = (2 * N + 1) * static_cast<int>(NumTraits<T>::MulCost) +
+              N * static_cast<int>(NumTraits<T>::AddCost)
+  };
+
+  static inline Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
+  static inline Real dummy_precision() { return Real(NumTraits<double>::dummy_precision()); }
+  static inline Real highest() { return Real((std::numeric_limits<double>::max)()); }
+  static inline Real lowest() { return Real(-(std::numeric_limits<double>::max)()); }
+  static inline Real infinity() { return Real(std::numeric_limits<double>::infinity()); }
+  static inline Real quiet_NaN() { return Real(std::numeric_limits<double>::quiet_NaN()); }
+  static inline int digits10() { return NumTraits<double>::digits10(); }
+  static inline int digits() { return NumTraits<double>::digits(); }
+  static inline int min_exponent() { return NumTraits<double>::min_exponent(); }
+  static inline int max_exponent() { return NumTraits<double>::max_exponent(); }
+};
+
+/// Numeric traits of the sparsity-tracking scalar (it behaves like a double).
+template <int N>
+struct NumTraits<tide::ad::SparsityScalar<N>> : GenericNumTraits<tide::ad::SparsityScalar<N>> {
+  using Real = tide::ad::SparsityScalar<N>;
+  using NonInteger = tide::ad::SparsityScalar<N>;
+  using Nested = tide::ad::SparsityScalar<N>;
+  using Literal = tide::ad::SparsityScalar<N>;
+
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = N + 1,
+    AddCost = N + 1,
+    MulCost = N + 1
+  };
+
+  static inline Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
+  static inline Real dummy_precision() { return Real(NumTraits<double>::dummy_precision()); }
+  static inline Real highest() { return Real((std::numeric_limits<double>::max)()); }
+  static inline Real lowest() { return Real(-(std::numeric_limits<double>::max)()); }
+  static inline Real infinity() { return Real(std::numeric_limits<double>::infinity()); }
+  static inline Real quiet_NaN() { return Real(std::numeric_limits<double>::quiet_NaN()); }
+  static inline int digits10() { return NumTraits<double>::digits10(); }
+  static inline int digits() { return NumTraits<double>::digits(); }
+  static inline int min_exponent() { return NumTraits<double>::min_exponent(); }
+  static inline int max_exponent() { return NumTraits<double>::max_exponent(); }
+};
+
+/// Dual op double -> Dual (uses the cheap dual-scalar operators).
+template <class T, int N, class BinaryOp>
+struct ScalarBinaryOpTraits<tide::ad::Dual<T, N>, double, BinaryOp> {
+  using ReturnType = tide::ad::Dual<T, N>;
+};
+/// double op Dual -> Dual.
+template <class T, int N, class BinaryOp>
+struct ScalarBinaryOpTraits<double, tide::ad::Dual<T, N>, BinaryOp> {
+  using ReturnType = tide::ad::Dual<T, N>;
+};
+/// Nested Dual op inner Dual -> nested Dual.
+template <class T, int M, int N, class BinaryOp>
+struct ScalarBinaryOpTraits<tide::ad::Dual<tide::ad::Dual<T, M>, N>, tide::ad::Dual<T, M>,
+                            BinaryOp> {
+  using ReturnType = tide::ad::Dual<tide::ad::Dual<T, M>, N>;
+};
+/// Inner Dual op nested Dual -> nested Dual.
+template <class T, int M, int N, class BinaryOp>
+struct ScalarBinaryOpTraits<tide::ad::Dual<T, M>, tide::ad::Dual<tide::ad::Dual<T, M>, N>,
+                            BinaryOp> {
+  using ReturnType = tide::ad::Dual<tide::ad::Dual<T, M>, N>;
+};
+/// SparsityScalar op double -> SparsityScalar.
+template <int N, class BinaryOp>
+struct ScalarBinaryOpTraits<tide::ad::SparsityScalar<N>, double, BinaryOp> {
+  using ReturnType = tide::ad::SparsityScalar<N>;
+};
+/// double op SparsityScalar -> SparsityScalar.
+template <int N, class BinaryOp>
+struct ScalarBinaryOpTraits<double, tide::ad::SparsityScalar<N>, BinaryOp> {
+  using ReturnType = tide::ad::SparsityScalar<N>;
+};
+
+}  // namespace Eigen
