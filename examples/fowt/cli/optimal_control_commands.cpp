@@ -1,0 +1,199 @@
+/// @file optimal_control_commands.cpp
+/// @brief `fowt oloc`, `fowt aep` and `fowt simulate`: the inner loop of the
+/// paper (docs/fowt.md, "The fowt command"; docs/results.md).
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "common.hpp"
+#include "fowt/aep.hpp"
+#include "fowt/inner_loop.hpp"
+#include "fowt/oloc_output.hpp"
+#include "fowt/simulate.hpp"
+#include "registry.hpp"
+
+namespace {
+
+using fowt::cli::GlobalOptions;
+using fowt::cli::Runner;
+
+/// Options shared by the optimal-control subcommands.
+struct OlocArgs {
+  double stress_limit_mpa = 45.0;
+  std::string method = "radau";
+  int intervals = fowt::OlocMethod{}.intervals;
+  int nodes = fowt::OlocMethod{}.nodes;
+  std::string mooring = "nn";
+  std::string out_dir;
+  int workers = 0;
+  double wind = 11.0;
+  std::string controls_file;
+};
+
+void add_common(CLI::App& sub, OlocArgs& a) {
+  sub.add_option("--stress-limit", a.stress_limit_mpa, "tower stress limit [MPa] (default 45; the paper also uses 90)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--method", a.method, "radau (default) | hermite-simpson | trapezoidal");
+  sub.add_option("--intervals", a.intervals, "mesh intervals over the horizon")->check(CLI::PositiveNumber);
+  sub.add_option("--nodes", a.nodes, "LGR nodes per interval (radau)")->check(CLI::PositiveNumber);
+  sub.add_option("--mooring", a.mooring, "mooring model: nn (default, the paper's) or catenary");
+  sub.add_option("--out", a.out_dir, "folder for CSV output (created if missing)");
+}
+
+fowt::OlocSettings settings_of(const OlocArgs& a) {
+  fowt::OlocSettings s;
+  s.stress_limit = a.stress_limit_mpa * 1e6;
+  return s;
+}
+
+fowt::OlocMethod method_of(const OlocArgs& a) {
+  fowt::OlocMethod m;
+  m.method = tide::transcription::parse_method(a.method);
+  m.intervals = a.intervals;
+  m.nodes = a.nodes;
+  m.mooring = fowt::cli::mooring_kind_of(a.mooring);
+  return m;
+}
+
+std::shared_ptr<const fowt::RotorTables> tables_of(const fowt::PlantDesign& d) {
+  return std::make_shared<const fowt::RotorTables>(
+      fowt::build_rotor_tables(d.blade ? fowt::blade_from_design(*d.blade) : fowt::baseline_blade()));
+}
+
+std::string out_path(const OlocArgs& a, const std::string& name) {
+  if (a.out_dir.empty()) return {};
+  std::filesystem::create_directories(a.out_dir);
+  return (std::filesystem::path(a.out_dir) / name).string();
+}
+
+int run_oloc(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
+  const fowt::PlantDesign d = fowt::cli::design_of(g);
+  const auto s = fowt::solve_oloc(d, tables_of(d), a.wind, settings_of(a), method_of(a));
+  const auto& b = s.summary;
+  std::string csv = out_path(a, "oloc_" + std::to_string(static_cast<int>(std::round(a.wind * 10))) + ".csv");
+  if (!csv.empty() && s.ocp.solution.times().size() > 0) fowt::write_oloc_csv(csv, *s.problem, s.ocp.solution);
+  nlohmann::json extra = fowt::bin_to_json(b);
+  extra["trajectory_csv"] = csv;
+  fowt::cli::print_fields(out, g.json,
+                          "OLOC at nominal wind " + std::to_string(a.wind) + " m/s: " +
+                              tide::nlp::to_string(b.status),
+                          {{"p_out_w", "P_out (eq. 16)", b.p_out_w, "W"},
+                           {"iterations", "Ipopt iterations", static_cast<double>(b.iterations), ""},
+                           {"seconds", "solve time", b.seconds, "s"},
+                           {"max_stress_pa", "max tower stress (all stations)", b.max_stress_pa, "Pa"},
+                           {"max_pitch_deg", "max |platform pitch|", b.max_pitch_deg, "deg"},
+                           {"max_rotor_speed_radps", "max rotor speed", b.max_rotor_speed, "rad/s"},
+                           {"max_generator_power_w", "max generator power", b.max_generator_power_w, "W"}},
+                          extra);
+  if (!g.json && !csv.empty()) out << "  trajectories written to " << csv << "\n";
+  return b.converged() ? 0 : 1;
+}
+
+int run_aep(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
+  const fowt::PlantDesign d = fowt::cli::design_of(g);
+  fowt::AepOptions o;
+  o.settings = settings_of(a);
+  o.method = method_of(a);
+  o.workers = a.workers;
+  const auto r = fowt::compute_aep(d, o);
+  nlohmann::json bins = nlohmann::json::array();
+  for (const auto& b : r.bins) bins.push_back(fowt::bin_to_json(b));
+  if (g.json) {
+    nlohmann::json j{{"aep_gwh", r.aep_gwh}, {"complete", r.complete}, {"seconds", r.seconds},
+                     {"stress_limit_pa", o.settings.stress_limit},
+                     {"method", a.method}, {"bins", bins}, {"failed_winds_mps", r.failed_winds}};
+    out << j.dump(2) << "\n";
+  } else {
+    out << "Annual energy production, stress limit " << a.stress_limit_mpa << " MPa, " << a.method
+        << " (" << a.intervals << " intervals" << (a.method == "radau" ? " x " + std::to_string(a.nodes) + " nodes" : "")
+        << ")\n";
+    out << "  wind  hub wind    weight     P_out [W]  status            iter  seconds  max stress [MPa]\n";
+    for (const auto& b : r.bins)
+      out << std::fixed << std::setprecision(1) << std::setw(6) << b.wind_mps << std::setw(10)
+          << std::setprecision(3) << b.hub_wind_mps << std::setw(10) << std::setprecision(5) << b.weight
+          << std::setw(14) << std::setprecision(0) << b.p_out_w << "  " << std::left << std::setw(16)
+          << tide::nlp::to_string(b.status) << std::right << std::setw(6) << b.iterations << std::setw(9)
+          << std::setprecision(2) << b.seconds << std::setw(18) << std::setprecision(2)
+          << b.max_stress_pa / 1e6 << "\n";
+    out << std::setprecision(4) << "AEP " << r.aep_gwh << " GWh" << (r.complete ? "" : " (INCOMPLETE: failed bins excluded)")
+        << ", " << std::setprecision(1) << r.seconds << " s wall\n";
+    for (const auto& b : r.bins)
+      if (!b.converged()) out << "  bin " << b.wind_mps << " m/s failed: " << b.message << "\n";
+  }
+  const std::string csv = out_path(a, "aep.csv");
+  if (!csv.empty()) {
+    std::ofstream f(csv);
+    f << "wind_mps,hub_wind_mps,weight,p_out_w,status,iterations,seconds,max_stress_pa\n";
+    for (const auto& b : r.bins)
+      f << b.wind_mps << "," << b.hub_wind_mps << "," << b.weight << "," << b.p_out_w << ","
+        << tide::nlp::to_string(b.status) << "," << b.iterations << "," << b.seconds << "," << b.max_stress_pa << "\n";
+  }
+  return r.complete ? 0 : 1;
+}
+
+int run_simulate(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
+  const fowt::PlantDesign d = fowt::cli::design_of(g);
+  const auto controls = fowt::read_controls_csv(a.controls_file);
+  const fowt::FowtPlant plant = fowt::make_bin_plant(d, tables_of(d), a.wind, method_of(a).mooring);
+  const auto stations = fowt::select_stress_stations(plant);
+  const auto settings = settings_of(a);
+  const auto start = fowt::oloc_initial_point(plant, plant.wind().speed(0.0), settings, stations);
+  const auto r = fowt::simulate_controls(plant, start.equilibrium.state, controls, settings);
+  fowt::cli::print_fields(
+      out, g.json, std::string("Forward simulation: ") + tide::sim::to_string(r.status),
+      {{"p_out_w", "P_out (eq. 16)", r.p_out_w, "W"},
+       {"max_stress_pa", "max tower stress", r.max_stress_pa, "Pa"},
+       {"stress_violation_pa", "stress above the limit", r.stress_violation_pa, "Pa"},
+       {"max_generator_power_w", "max generator power", r.max_generator_power_w, "W"},
+       {"power_violation_w", "generator power above 5 MW", r.power_violation_w, "W"},
+       {"max_rotor_speed_radps", "max rotor speed", r.max_rotor_speed, "rad/s"},
+       {"rotor_speed_violation_radps", "rotor speed above its bound", r.rotor_speed_violation, "rad/s"},
+       {"max_pitch_deg", "max |platform pitch|", r.max_pitch_deg, "deg"},
+       {"pitch_violation_deg", "platform pitch beyond its bound", r.pitch_violation_deg, "deg"},
+       {"torque_violation_nm", "generator torque beyond its bounds", r.torque_violation, "N m"},
+       {"blade_pitch_violation_deg", "blade pitch beyond its bounds", r.blade_pitch_violation_deg, "deg"}},
+      nlohmann::json{{"status", tide::sim::to_string(r.status)}, {"message", r.message}});
+  return r.status == tide::sim::SimulationStatus::Success ? 0 : 1;
+}
+
+const fowt::cli::Registration oloc{{
+    "oloc",
+    "open-loop optimal control of one wind bin (JSON keys p_out_w, status, iterations, seconds, "
+    "max_stress_pa, max_pitch_deg); --out DIR writes the trajectories as CSV",
+    [](CLI::App& sub, const GlobalOptions& g) -> Runner {
+      auto a = std::make_shared<OlocArgs>();
+      add_common(sub, *a);
+      sub.add_option("--wind", a->wind, "nominal (90-m) mean wind of the bin [m/s], 3 to 25")->required();
+      return [a, &g](std::ostream& out) { return run_oloc(g, *a, out); };
+    },
+    60}};
+
+const fowt::cli::Registration aep{{
+    "aep",
+    "annual energy production: the 23 Weibull bins in parallel (JSON keys aep_gwh, bins[] with "
+    "wind_mps, hub_wind_mps, p_out_w, status, iterations, seconds)",
+    [](CLI::App& sub, const GlobalOptions& g) -> Runner {
+      auto a = std::make_shared<OlocArgs>();
+      add_common(sub, *a);
+      sub.add_option("--workers", a->workers, "worker processes (default: the machine's cores)");
+      return [a, &g](std::ostream& out) { return run_aep(g, *a, out); };
+    },
+    61}};
+
+const fowt::cli::Registration simulate{{
+    "simulate",
+    "forward simulation of control trajectories (CSV as written by oloc --out) with the "
+    "constraint violations they produce",
+    [](CLI::App& sub, const GlobalOptions& g) -> Runner {
+      auto a = std::make_shared<OlocArgs>();
+      add_common(sub, *a);
+      sub.add_option("--controls", a->controls_file, "CSV with columns t, tau_g_rate_nm_s, blade_pitch_rate_rad_s")
+          ->required();
+      sub.add_option("--wind", a->wind, "nominal wind of the bin the controls are for [m/s]")->required();
+      return [a, &g](std::ostream& out) { return run_simulate(g, *a, out); };
+    },
+    62}};
+
+}  // namespace

@@ -1,0 +1,186 @@
+/// @file plant_commands.cpp
+/// @brief `fowt tower`, `fowt equilibrium` and `fowt decay`: the plant-physics subcommands
+/// (docs/fowt.md, "The fowt command").
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "common.hpp"
+#include "fowt/decay.hpp"
+#include "fowt/equilibrium.hpp"
+#include "fowt/model.hpp"
+#include "fowt/tower.hpp"
+#include "registry.hpp"
+
+namespace {
+
+using fowt::cli::Field;
+using fowt::cli::GlobalOptions;
+using fowt::cli::Runner;
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+int run_tower(const GlobalOptions& g, std::ostream& out) {
+  const fowt::PlantDesign d = fowt::cli::design_of(g);
+  const auto geo = fowt::tower_geometry(d.tower);
+  const auto m = fowt::tower_mass_properties(geo);
+  // Stress per kN of thrust: the thrust part of the (linear) bending moment, without weight
+  // and RNA offset terms, at the base and its maximum over the 51 stations.
+  const fowt::TowerLoads<double> zero{0.0, 0.0, 0.0};
+  const fowt::TowerLoads<double> one_kn{1000.0, 0.0, 0.0};
+  double max_per_kn = 0.0;
+  double max_height = 0.0;
+  for (int j = 0; j < fowt::tower_stress_stations; ++j) {
+    const double z = geo.length * j / (fowt::tower_stress_stations - 1.0);
+    const double s = fowt::tower_stress(geo, one_kn, z) - fowt::tower_stress(geo, zero, z);
+    if (s > max_per_kn) {
+      max_per_kn = s;
+      max_height = z;
+    }
+  }
+  const double base_per_kn =
+      fowt::tower_stress(geo, one_kn, 0.0) - fowt::tower_stress(geo, zero, 0.0);
+  const double mp = fowt::ballast_platform_mass(m.mass);
+  fowt::cli::print_fields(
+      out, g.json, "Tower (t_base " + std::to_string(d.tower.t_base) + " m, t_tip " +
+                       std::to_string(d.tower.t_tip) + " m, d_tip " + std::to_string(d.tower.d_tip) +
+                       " m, l " + std::to_string(d.tower.length) + " m)",
+      {{"mass_kg", "mass", m.mass, "kg"},
+       {"cg_above_base_m", "CG above the tower base", m.cg_above_base, "m"},
+       {"cg_above_swl_m", "CG above SWL", m.cg_above_base + fowt::tower_constants.base_above_swl, "m"},
+       {"pitch_inertia_kg_m2", "pitch inertia about its CG", m.pitch_inertia, "kg m^2"},
+       {"base_area_moment_m4", "base section area moment", geo.area_moment(0.0), "m^4"},
+       {"base_stress_per_kn_pa", "base stress per kN of thrust", base_per_kn, "Pa"},
+       {"max_stress_per_kn_pa", "max stress per kN of thrust", max_per_kn, "Pa"},
+       {"max_stress_height_m", "  at height above the base", max_height, "m"},
+       {"platform_mass_kg", "platform mass after ballast", mp, "kg"},
+       {"hub_height_m", "hub height above SWL", fowt::hub_height(d.tower.length), "m"}});
+  return 0;
+}
+
+const fowt::cli::Registration tower{{
+    "tower",
+    "tower mass, CG, pitch inertia, stress per kN of thrust (JSON keys mass_kg, cg_above_base_m)",
+    [](CLI::App&, const GlobalOptions& g) -> Runner {
+      return [&g](std::ostream& out) { return run_tower(g, out); };
+    },
+    20}};
+
+struct EquilibriumArgs {
+  double wind = 11.4;
+  double thrust = -1.0;
+  double rotor_speed = -1.0;
+  double pitch_deg = -1.0;
+  std::string mooring = "catenary";
+};
+
+int run_equilibrium(const GlobalOptions& g, const EquilibriumArgs& a, std::ostream& out) {
+  const fowt::PlantDesign d = fowt::cli::design_of(g);
+  fowt::PlantOptions o;
+  o.mooring = fowt::cli::mooring_kind_of(a.mooring);
+  fowt::EquilibriumResult e;
+  fowt::OperatingPoint op;
+  nlohmann::json extra;
+  if (a.thrust >= 0.0) {
+    o.aerodynamics = false;
+    const fowt::FowtPlant plant(d, nullptr, fowt::WindProfile::steady(0.0), o);
+    e = fowt::static_equilibrium_under_thrust(plant, a.thrust);
+    extra["mode"] = "prescribed thrust, no wind loads";
+  } else {
+    const fowt::FowtPlant plant = fowt::make_plant(d, fowt::WindProfile::steady(a.wind), o);
+    op = fowt::steady_operating_point(plant, a.wind);
+    if (a.rotor_speed >= 0.0) op.rotor_speed = a.rotor_speed;
+    if (a.pitch_deg >= 0.0) op.blade_pitch = a.pitch_deg / kDeg;
+    e = fowt::static_equilibrium(plant, a.wind, op.rotor_speed, op.generator_torque,
+                                 op.blade_pitch);
+    extra["mode"] = "steady wind at hub height";
+  }
+  extra["mooring"] = a.mooring;
+  nlohmann::json lines = nlohmann::json::array();
+  for (const auto& l : e.lines) {
+    lines.push_back({{"horizontal_n", l.horizontal_n}, {"vertical_n", l.vertical_n},
+                     {"fairlead_n", l.fairlead_n}});
+  }
+  extra["lines"] = lines;
+  std::vector<Field> f{
+      {"surge_m", "surge (reference point at SWL)", e.reference_surge, "m"},
+      {"heave_m", "heave (reference point at SWL)", e.reference_heave, "m"},
+      {"pitch_deg", "pitch", e.pitch * kDeg, "deg"},
+      {"thrust_n", "rotor thrust", e.thrust, "N"},
+      {"cg_surge_m", "surge of the platform CG", e.surge, "m"},
+      {"cg_heave_m", "heave of the platform CG", e.heave_offset, "m"},
+      {"tower_drag_n", "tower drag", e.tower_drag, "N"},
+      {"rotor_speed_rad_s", "rotor speed", e.state(fowt::StateIndex::rotor_speed), "rad/s"},
+      {"blade_pitch_deg", "blade pitch", e.state(fowt::StateIndex::blade_pitch) * kDeg, "deg"},
+      {"generator_torque_nm", "generator torque (LSS)", e.state(fowt::StateIndex::generator_torque), "N m"},
+      {"relative_wind_m_s", "relative hub wind", e.relative_wind, "m/s"},
+      {"line1_tension_n", "line 1 (downwind) fairlead tension", e.lines[0].fairlead_n, "N"},
+      {"line2_tension_n", "line 2 fairlead tension", e.lines[1].fairlead_n, "N"}};
+  if (a.thrust < 0.0) f.push_back({"wind_m_s", "hub wind", a.wind, "m/s"});
+  fowt::cli::print_fields(out, g.json, "Static equilibrium", f, extra);
+  return 0;
+}
+
+const fowt::cli::Registration equilibrium{{
+    "equilibrium",
+    "static offsets and line tensions under a steady wind (JSON keys surge_m, heave_m, "
+    "pitch_deg, thrust_n)",
+    [](CLI::App& sub, const GlobalOptions& g) -> Runner {
+      auto a = std::make_shared<EquilibriumArgs>();
+      sub.add_option("--wind", a->wind, "steady hub-height wind [m/s], 3 to 25 (default 11.4)");
+      sub.add_option("--thrust", a->thrust,
+                     "instead of wind: a prescribed hub thrust [N], no aerodynamic loads");
+      sub.add_option("--rotor-speed", a->rotor_speed,
+                     "rotor speed [rad/s] (default: the steady operating schedule)");
+      sub.add_option("--pitch-deg", a->pitch_deg,
+                     "blade pitch [deg] (default: the steady operating schedule)");
+      sub.add_option("--mooring", a->mooring, "mooring model: catenary (default) or nn");
+      return [a, &g](std::ostream& out) { return run_equilibrium(g, *a, out); };
+    },
+    30}};
+
+struct DecayArgs {
+  std::string dof = "pitch";
+  double amplitude = 0.0;
+  double duration = 0.0;
+  std::string mooring = "catenary";
+};
+
+int run_decay(const GlobalOptions& g, const DecayArgs& a, std::ostream& out) {
+  const fowt::PlantDesign d = fowt::cli::design_of(g);
+  const fowt::DecayDof dof = fowt::parse_decay_dof(a.dof);
+  fowt::PlantOptions o;
+  o.aerodynamics = false;
+  o.mooring = fowt::cli::mooring_kind_of(a.mooring);
+  const fowt::FowtPlant plant(d, nullptr, fowt::WindProfile::steady(0.0), o);
+  fowt::DecayOptions opt;
+  opt.amplitude = a.dof == "pitch" ? a.amplitude / kDeg : a.amplitude;
+  opt.duration = a.duration;
+  const auto r = fowt::free_decay(plant, dof, opt);
+  nlohmann::json extra{{"dof", a.dof}, {"mooring", a.mooring}};
+  fowt::cli::print_fields(out, g.json, std::string("Free decay in ") + a.dof,
+                          {{"period_s", "natural period", r.period, "s"},
+                           {"frequency_hz", "natural frequency", 1.0 / r.period, "Hz"},
+                           {"damping_ratio", "damping ratio (log decrement)", r.damping_ratio, ""},
+                           {"zero_crossings", "zero crossings used", double(r.crossings), ""}},
+                          extra);
+  return 0;
+}
+
+const fowt::cli::Registration decay{{
+    "decay",
+    "free-decay natural period of the parked plant (JSON key period_s)",
+    [](CLI::App& sub, const GlobalOptions& g) -> Runner {
+      auto a = std::make_shared<DecayArgs>();
+      sub.add_option("--dof", a->dof, "surge, heave or pitch (default pitch)")
+          ->check(CLI::IsMember({"surge", "heave", "pitch"}));
+      sub.add_option("--amplitude", a->amplitude,
+                     "initial offset [m, or deg for pitch] (default 5 m, 1 m, 2 deg)");
+      sub.add_option("--duration", a->duration, "simulated time [s] (default 600 / 200 / 200)");
+      sub.add_option("--mooring", a->mooring, "mooring model: catenary (default) or nn");
+      return [a, &g](std::ostream& out) { return run_decay(g, *a, out); };
+    },
+    40}};
+
+}  // namespace
