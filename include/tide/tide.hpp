@@ -21,13 +21,9 @@
 #include "tide/nlp/result.hpp"
 #include "tide/nlp/transcribed_nlp.hpp"
 #include "tide/nlp/derivative_check.hpp"
-#if __has_include("tide/sim/dormand_prince.hpp")
 #include "tide/sim/dormand_prince.hpp"
-#endif
 #include "tide/solution.hpp"
-#if __has_include("tide/cmaes.hpp")
 #include "tide/cmaes.hpp"
-#endif
 #if __has_include(<IpTNLP.hpp>)
 #include "tide/ipopt/options.hpp"
 #include "tide/ipopt/solve.hpp"

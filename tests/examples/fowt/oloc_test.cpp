@@ -1,0 +1,199 @@
+// The inner OCP of one wind bin on a short horizon (fast enough for CI):
+// exact derivatives against finite differences, a converged solve that keeps
+// its constraints, the station selection, the initial point; the AEP assembly
+// against hand-computed values; the process pool; control files.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <random>
+
+#include "fowt/aep.hpp"
+#include "fowt/fowt.hpp"
+#include "fowt/inner_loop.hpp"
+#include "fowt/oloc.hpp"
+#include "fowt/simulate.hpp"
+#include "tide/nlp/derivative_check.hpp"
+
+namespace {
+
+using ::testing::HasSubstr;
+
+std::shared_ptr<const fowt::RotorTables> baseline_tables() {
+  static const auto tables =
+      std::make_shared<const fowt::RotorTables>(fowt::build_rotor_tables(fowt::baseline_blade()));
+  return tables;
+}
+
+struct ShortOcp {
+  fowt::FowtPlant plant;
+  fowt::StressStationSelection stations;
+  fowt::OlocSettings settings;
+  fowt::OlocInitialPoint start;
+  fowt::FowtOcp ocp;
+};
+
+ShortOcp short_ocp(double wind, double horizon = 10.0) {
+  auto plant = fowt::make_bin_plant(fowt::baseline_design(), baseline_tables(), wind,
+                                    fowt::MooringModelKind::NeuralNetwork);
+  auto stations = fowt::select_stress_stations(plant);
+  fowt::OlocSettings settings;
+  settings.horizon = horizon;
+  auto start = fowt::oloc_initial_point(plant, plant.wind().speed(0.0), settings, stations);
+  fowt::FowtOcp ocp(plant, start.equilibrium.state, settings, stations);
+  return {plant, stations, settings, start, ocp};
+}
+
+// Central differences (h = 1e-6 relative) of a model with values of order
+// 1e6 (power in W) scaled to order one by the problem's scales: 1e-5 leaves a
+// margin for the rounding of the table splines and the mooring network.
+constexpr double kDerivativeTolerance = 1e-5;
+
+TEST(Oloc, ExactDerivativesMatchFiniteDifferencesOnAShortHorizon) {
+  auto s = short_ocp(13.0);
+  tide::nlp::TranscribedNlp<fowt::FowtOcp> nlp(s.ocp, tide::Method::Radau, tide::Mesh::uniform(3, 3),
+                                              s.ocp.guess());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  tide::VectorXd x(nlp.variables());
+  nlp.initial_point(std::span<double>(x.data(), static_cast<std::size_t>(x.size())));
+  for (auto& v : x) v += 0.2 * unit(rng);  // scaled coordinates: 0.2 deg, 0.02 MN m, ...
+  tide::VectorXd lambda(nlp.constraints());
+  for (auto& v : lambda) v = unit(rng);
+  const auto report = tide::nlp::check_derivatives(nlp, x, 1.0, lambda);
+  EXPECT_LT(report.gradient_max_error, kDerivativeTolerance);
+  EXPECT_LT(report.jacobian_max_error, kDerivativeTolerance);
+  EXPECT_LT(report.hessian_max_error, kDerivativeTolerance);
+  EXPECT_EQ(report.jacobian_outside_structure, 0);
+  EXPECT_EQ(report.hessian_outside_structure, 0);
+}
+
+TEST(Oloc, ShortHorizonSolveConvergesAndKeepsItsConstraints) {
+  auto s = short_ocp(16.0, 10.0);
+  const auto r = tide::solve(s.ocp, tide::Method::Radau, tide::Mesh::uniform(5, 4), s.ocp.guess(),
+                             tide::ipopt::Options().set("tol", 1e-6).set("mu_strategy", "adaptive"));
+  ASSERT_TRUE(r.converged()) << r.nlp.message;
+  fowt::BinResult b;
+  fowt::summarise(s.ocp, r.solution, b);
+  // Stress at the mesh points over all 51 stations: the 10 constrained stations
+  // catch the maximum within the selection's stated shortfall (plus Ipopt's tolerance).
+  EXPECT_LE(b.max_stress_pa, s.settings.stress_limit * (1 + s.stations.worst_shortfall) + 1e3);
+  EXPECT_LE(b.max_generator_power_w, s.settings.generator_power_limit * (1 + 1e-6));
+  EXPECT_LE(b.max_rotor_speed, fowt::paper_bounds.rotor_speed_max + 1e-8);
+  // Above rated the optimum is power-limited: P_out near (not above) 5 MW.
+  EXPECT_GT(-r.objective, 3e6);
+  EXPECT_LT(-r.objective, 5.2e6);
+}
+
+TEST(Oloc, StationSelectionCatchesTheMaximumOverAllStations) {
+  auto s = short_ocp(12.0);
+  EXPECT_LT(s.stations.worst_shortfall, 0.011);  // of the 45 MPa limit
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> thrust(0, 1.2e6), drag(0, 6e4), pitch(-0.1, 0.1);
+  for (int k = 0; k < 200; ++k) {
+    const double T = thrust(rng), D = drag(rng), th = pitch(rng);
+    const double all = s.plant.max_tower_stress_for(T, D, th);
+    double sel = 0;
+    for (int j : s.stations.stations) sel = std::max(sel, std::abs(s.plant.station_stress(j, T, D, th)));
+    if (all > 0.5 * fowt::paper_bounds.stress_max && all < 2 * fowt::paper_bounds.stress_max)
+      EXPECT_GE(sel, all - s.stations.worst_shortfall * fowt::paper_bounds.stress_max - 1.0);
+    EXPECT_LE(sel, all * (1 + 1e-12));
+  }
+}
+
+TEST(Oloc, InitialPointSatisfiesThePathConstraints) {
+  for (double wind : {3.0, 8.0, 11.0, 14.0, 25.0}) {
+    auto s = short_ocp(wind);
+    SCOPED_TRACE(wind);
+    EXPECT_LE(s.start.stress, 0.98 * s.settings.stress_limit + 1.0);
+    EXPECT_LE(s.start.operating.generator_torque * s.start.operating.rotor_speed,
+              s.settings.generator_power_limit);
+    EXPECT_LE(s.start.operating.generator_torque, fowt::paper_bounds.generator_torque_max);
+  }
+}
+
+TEST(Aep, AssemblyMatchesHandComputedValues) {
+  const auto bins = fowt::weibull_bins();
+  std::vector<fowt::BinResult> results;
+  for (int j = 0; j < fowt::wind_bin_count; ++j) {
+    fowt::BinResult b;
+    b.wind_mps = bins.speed[static_cast<std::size_t>(j)];
+    b.weight = bins.weight[static_cast<std::size_t>(j)];
+    b.p_out_w = 1e6;  // 1 MW in every bin
+    b.status = tide::nlp::Status::Success;
+    results.push_back(b);
+  }
+  // 8760 h x 1 MW x (weights sum to 1) = 8.76 GWh.
+  EXPECT_NEAR(fowt::aep_gwh_of(results), 8.76, 1e-12);
+  // A failed bin is never counted: removing bin 12 m/s (weight 0.06375) removes 8760 x w x 1 MW.
+  results[9].status = tide::nlp::Status::MaxIterations;
+  EXPECT_NEAR(fowt::aep_gwh_of(results), 8.76 * (1 - bins.weight[9]), 1e-12);
+  EXPECT_NEAR(bins.weight[9], 0.06375, 5e-6);  // spec e.1
+  // Hub wind with shear (paper eq. 13): ((l + 12.4) / 90)^0.2.
+  EXPECT_NEAR(fowt::shear_factor(83.04), std::pow(95.44 / 90.0, 0.2), 1e-12);
+  EXPECT_NEAR(fowt::shear_factor(83.04), 1.0118, 5e-5);  // spec e.1
+  EXPECT_NEAR(fowt::shear_factor(77.6), 1.0, 1e-12);
+}
+
+TEST(ProcessPool, ResultsComeBackInOrderAndADeadWorkerLeavesAHole) {
+  const auto lines = fowt::run_in_processes(
+      7, 2, [](int first, int last, const std::function<void(int, const std::string&)>& emit) {
+        for (int j = first; j < last; ++j) {
+          if (j == 5) _exit(9);  // this worker dies at job 5
+          emit(j, "job" + std::to_string(j * j));
+        }
+      });
+  ASSERT_EQ(lines.size(), 7u);
+  for (int j = 0; j < 5; ++j) EXPECT_EQ(lines[static_cast<std::size_t>(j)], "job" + std::to_string(j * j));
+  EXPECT_EQ(lines[5], "");
+  EXPECT_EQ(lines[6], "");
+}
+
+TEST(Simulate, ControlFileErrorsNameTheProblem) {
+  const std::string path = std::string(TIDE_BINARY_DIR) + "/bad_controls.csv";
+  {
+    std::ofstream f(path);
+    f << "t,tau_g_rate_nm_s,blade_pitch_rate_rad_s\n0,0,0\n1,abc,0\n";
+  }
+  try {
+    fowt::read_controls_csv(path);
+    FAIL() << "no exception";
+  } catch (const tide::ParseError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("line 3"));
+    EXPECT_THAT(e.what(), HasSubstr("abc"));
+  }
+  {
+    std::ofstream f(path);
+    f << "t,torque\n0,0\n";
+  }
+  EXPECT_THROW(fowt::read_controls_csv(path), tide::ParseError);
+  EXPECT_THROW(fowt::read_controls_csv(path + ".missing"), tide::ParseError);
+}
+
+// The optimal controls of the short OCP, simulated forward with Dormand-Prince,
+// reproduce the optimal states (the transcription's accuracy on this mesh).
+TEST(Simulate, OptimalControlsReproduceTheOptimalStates) {
+  auto s = short_ocp(10.0, 10.0);
+  const auto r = tide::solve(s.ocp, tide::Method::Radau, tide::Mesh::uniform(10, 4), s.ocp.guess(),
+                             tide::ipopt::Options().set("tol", 1e-8).set("mu_strategy", "adaptive"));
+  ASSERT_TRUE(r.converged());
+  fowt::ControlTrajectory c;
+  for (double t = 0; t <= 10.0 + 1e-9; t += 0.02) {
+    const auto u = r.solution.control(std::min(t, 10.0));
+    c.time.push_back(t);
+    c.torque_rate.push_back(u(0));
+    c.pitch_rate.push_back(u(1));
+  }
+  const auto sim = fowt::simulate_controls(s.plant, s.start.equilibrium.state, c, s.settings, 0.5);
+  ASSERT_EQ(sim.status, tide::sim::SimulationStatus::Success);
+  for (std::size_t k = 0; k < sim.times.size(); ++k) {
+    const auto x = r.solution.state(sim.times[k]);
+    EXPECT_NEAR(sim.states[k](fowt::StateIndex::rotor_speed), x(fowt::StateIndex::rotor_speed), 2e-3);
+    EXPECT_NEAR(sim.states[k](fowt::StateIndex::pitch), x(fowt::StateIndex::pitch), 2e-4);
+    EXPECT_NEAR(sim.states[k](fowt::StateIndex::surge), x(fowt::StateIndex::surge), 2e-2);
+  }
+  EXPECT_NEAR(sim.p_out_w, -r.objective, 2e-3 * std::abs(r.objective));
+}
+
+}  // namespace
