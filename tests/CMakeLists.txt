@@ -73,3 +73,21 @@ if(TIDE_WITH_IPOPT)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
   set_tests_properties(package.find_package_consumer PROPERTIES TIMEOUT 600)
 endif()
+
+# The fowt command end to end: a small OLOC writes its trajectories, the plot
+# script draws them, and the figures must exist.
+if(TARGET fowt)
+  set(fowt_cli_out ${CMAKE_CURRENT_BINARY_DIR}/fowt_cli_out)
+  add_test(NAME fowt.cli.oloc_writes_trajectories
+           COMMAND fowt oloc --wind 12 --intervals 10 --nodes 3 --out ${fowt_cli_out})
+  set_tests_properties(fowt.cli.oloc_writes_trajectories PROPERTIES FIXTURES_SETUP fowt_csv TIMEOUT 600)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME fowt.plots.draw_from_the_cli_output
+             COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE}
+                     -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/plot_fowt.py
+                     -DCSV=${fowt_cli_out}/oloc_120.csv -DOUT=${fowt_cli_out}/figures
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/examples/fowt/run_plots.cmake)
+    set_tests_properties(fowt.plots.draw_from_the_cli_output PROPERTIES FIXTURES_REQUIRED fowt_csv)
+  endif()
+endif()

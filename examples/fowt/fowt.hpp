@@ -29,3 +29,10 @@
 #include "fowt/model.hpp"
 #include "fowt/equilibrium.hpp"
 #include "fowt/decay.hpp"
+// The inner loop of the paper: OLOC per wind bin, simulation, AEP.
+#include "fowt/oloc.hpp"
+#include "fowt/simulate.hpp"
+#include "fowt/inner_loop.hpp"
+#include "fowt/oloc_output.hpp"
+#include "fowt/process_pool.hpp"
+#include "fowt/aep.hpp"

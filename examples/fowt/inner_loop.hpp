@@ -13,6 +13,7 @@
 #include <tide/solve.hpp>
 
 #include "fowt/oloc.hpp"
+#include "fowt/simulate.hpp"
 
 namespace fowt {
 
@@ -83,12 +84,12 @@ inline void summarise(const FowtOcp& ocp, const tide::Solution& s, BinResult& r)
   }
 }
 
-/// Solves the OLOC of the bin with nominal wind `nominal_wind`.
+/// Solves the OLOC of `plant` (design and wind inside); `nominal_wind` labels the result.
 /// A failed solve is a status in the summary; bad input throws tide::Error.
-inline OlocSolution solve_oloc(const PlantDesign& design, std::shared_ptr<const RotorTables> tables,
-                               double nominal_wind, const OlocSettings& settings = {},
-                               const OlocMethod& method = {}, const tide::nlp::Result* warm = nullptr) {
-  const FowtPlant plant = make_bin_plant(design, std::move(tables), nominal_wind, method.mooring);
+inline OlocSolution solve_oloc_for(const FowtPlant& plant, double nominal_wind,
+                                   const OlocSettings& settings = {}, const OlocMethod& method = {},
+                                   const tide::nlp::Result* warm = nullptr) {
+  const PlantDesign& design = plant.design();
   const StressStationSelection stations = select_stress_stations(plant);
   const OlocInitialPoint start = oloc_initial_point(plant, plant.wind().speed(0.0), settings, stations);
   OlocSolution out;
@@ -108,6 +109,29 @@ inline OlocSolution solve_oloc(const PlantDesign& design, std::shared_ptr<const 
   r.p_out_w = -out.ocp.objective;
   if (out.ocp.solution.times().size() > 0) summarise(*out.problem, out.ocp.solution, r);
   return out;
+}
+
+/// Solves the OLOC of the bin with nominal wind `nominal_wind` (the paper's
+/// 100-s profile family with the design's shear).
+inline OlocSolution solve_oloc(const PlantDesign& design, std::shared_ptr<const RotorTables> tables,
+                               double nominal_wind, const OlocSettings& settings = {},
+                               const OlocMethod& method = {}, const tide::nlp::Result* warm = nullptr) {
+  return solve_oloc_for(make_bin_plant(design, std::move(tables), nominal_wind, method.mooring),
+                        nominal_wind, settings, method, warm);
+}
+
+/// The solution's controls sampled every dt seconds (for forward simulation).
+inline ControlTrajectory controls_of(const tide::Solution& s, double dt = 0.02) {
+  ControlTrajectory c;
+  const int n = static_cast<int>(std::round((s.tf() - s.t0()) / dt));
+  for (int k = 0; k <= n; ++k) {
+    const double t = std::min(s.tf(), s.t0() + k * dt);
+    const Eigen::VectorXd u = s.control(t);
+    c.time.push_back(t);
+    c.torque_rate.push_back(u(0));
+    c.pitch_rate.push_back(u(1));
+  }
+  return c;
 }
 
 }  // namespace fowt

@@ -40,6 +40,12 @@ struct OlocSettings {
   double horizon = paper_bounds.horizon;                    ///< T [s]
   double torque_rate_weight = 1e-7;                         ///< eq. 16 [W / (N m/s)^2]
   double pitch_rate_weight = 1e7;                           ///< eq. 16 [W / (rad/s)^2]
+  /// Final rotor speed equal to the initial one, so that the rotor's kinetic
+  /// energy cannot be banked into P_out: with a free final state the optimiser
+  /// spins the rotor up to 1.51 rad/s and counts up to 0.15 MW of aerodynamic
+  /// power that never reaches the generator (docs/decisions/oloc-rotor-energy.md).
+  /// false: the paper's literal free final state.
+  bool energy_neutral_rotor = true;
 };
 
 /// Stations chosen to stand for the whole tower, with the worst relative
@@ -247,6 +253,10 @@ class FowtOcp {
     b.x_lower(StateIndex::heave) = -platform.cg_depth - 5.0;
     b.x_upper(StateIndex::heave) = -platform.cg_depth + 5.0;
     b.fix_initial_state(x0_);
+    if (settings_.energy_neutral_rotor) {
+      b.xf_lower(StateIndex::rotor_speed) = x0_(StateIndex::rotor_speed);
+      b.xf_upper(StateIndex::rotor_speed) = x0_(StateIndex::rotor_speed);
+    }
     b.fix_times(0.0, settings_.horizon);
     b.path_lower(0) = -tide::ocp::infinity;
     b.path_upper(0) = settings_.generator_power_limit;

@@ -15,6 +15,7 @@
 #include "fowt/oloc.hpp"
 #include "fowt/simulate.hpp"
 #include "tide/nlp/derivative_check.hpp"
+#include "tide/tide.hpp"
 
 namespace {
 
