@@ -81,10 +81,12 @@ if(TARGET fowt)
   add_test(NAME fowt.cli.oloc_writes_trajectories
            COMMAND fowt oloc --wind 12 --intervals 10 --nodes 3 --out ${fowt_cli_out})
   set_tests_properties(fowt.cli.oloc_writes_trajectories PROPERTIES FIXTURES_SETUP fowt_csv TIMEOUT 600)
-  find_package(Python3 COMPONENTS Interpreter)
-  if(Python3_Interpreter_FOUND)
+  # Debian's python3-matplotlib belongs to /usr/bin/python3 (a python3 earlier
+  # on PATH, e.g. from pyenv, may lack it).
+  find_program(TIDE_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(TIDE_SYSTEM_PYTHON)
     add_test(NAME fowt.plots.draw_from_the_cli_output
-             COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE}
+             COMMAND ${CMAKE_COMMAND} -DPYTHON=${TIDE_SYSTEM_PYTHON}
                      -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/plot_fowt.py
                      -DCSV=${fowt_cli_out}/oloc_120.csv -DOUT=${fowt_cli_out}/figures
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/examples/fowt/run_plots.cmake)

@@ -97,8 +97,9 @@ TEST(Oloc, StationSelectionCatchesTheMaximumOverAllStations) {
     const double all = s.plant.max_tower_stress_for(T, D, th);
     double sel = 0;
     for (int j : s.stations.stations) sel = std::max(sel, std::abs(s.plant.station_stress(j, T, D, th)));
-    if (all > 0.5 * fowt::paper_bounds.stress_max && all < 2 * fowt::paper_bounds.stress_max)
+    if (all > 0.5 * fowt::paper_bounds.stress_max && all < 2 * fowt::paper_bounds.stress_max) {
       EXPECT_GE(sel, all - s.stations.worst_shortfall * fowt::paper_bounds.stress_max - 1.0);
+    }
     EXPECT_LE(sel, all * (1 + 1e-12));
   }
 }
