@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages tide needs, only those that are missing.
 # Usage: scripts/install-deps.sh [--bench]   (--bench adds the benchmark-only baselines)
 set -euo pipefail
-packages=(build-essential cmake pkg-config libeigen3-dev coinor-libipopt-dev libsuitesparse-dev
+packages=(build-essential cmake pkg-config libeigen3-dev coinor-libipopt-dev libsuitesparse-dev libopenblas0-serial
           libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev python3-matplotlib)
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libadolc-dev libboost-system-dev libpagmo-dev)

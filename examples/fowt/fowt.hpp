@@ -8,6 +8,8 @@
 #pragma once
 
 // Data and constants.
+#include <tide/tide.hpp>
+
 #include "fowt/turbine.hpp"
 #include "fowt/design.hpp"
 // Aerodynamics (docs/fowt/aerodynamics.md).

@@ -24,6 +24,7 @@ struct OlocMethod {
   int nodes = 4;             ///< LGR nodes per interval (radau only)
   double tolerance = 1e-6;   ///< Ipopt tol (objective scaled to MW)
   int max_iterations = 500;
+  std::string mu_strategy = "adaptive";  ///< Ipopt's barrier update (adaptive or monotone)
   MooringModelKind mooring = MooringModelKind::NeuralNetwork;  ///< the paper's surrogate
   /// The mesh this method uses (Hermite-Simpson and trapezoidal get as many
   /// points as Radau: intervals * nodes segments for trapezoidal, half for HS).
@@ -97,7 +98,7 @@ inline OlocSolution solve_oloc_for(const FowtPlant& plant, double nominal_wind,
   const auto options = tide::ipopt::Options()
                            .set("tol", method.tolerance)
                            .set("max_iter", method.max_iterations)
-                           .set("mu_strategy", "adaptive");
+                           .set("mu_strategy", method.mu_strategy);
   out.ocp = tide::solve(*out.problem, method.method, method.mesh(), out.problem->guess(), options, warm);
   BinResult& r = out.summary;
   r.wind_mps = nominal_wind;
