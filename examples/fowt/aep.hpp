@@ -84,9 +84,7 @@ inline AepResult compute_aep(const PlantDesign& design, const AepOptions& option
                              std::shared_ptr<const RotorTables> tables = nullptr) {
   const auto start = std::chrono::steady_clock::now();
   validate(design);
-  if (!tables)
-    tables = std::make_shared<const RotorTables>(build_rotor_tables(
-        design.blade ? blade_from_design(*design.blade) : baseline_blade()));
+  if (!tables) tables = rotor_tables_of(design);
   const WindBins bins = weibull_bins();
   const int workers = options.workers > 0
                           ? options.workers

@@ -60,6 +60,12 @@ struct OlocSolution {
   std::shared_ptr<FowtOcp> problem;
 };
 
+/// The rotor tables of a design's blade (the original blade when it has no blade design).
+inline std::shared_ptr<const RotorTables> rotor_tables_of(const PlantDesign& design) {
+  return std::make_shared<const RotorTables>(
+      build_rotor_tables(design.blade ? blade_from_design(*design.blade) : baseline_blade()));
+}
+
 /// Builds the plant of `design` under the bin's 100-s wind profile.
 inline FowtPlant make_bin_plant(const PlantDesign& design, std::shared_ptr<const RotorTables> tables,
                                 double nominal_wind, MooringModelKind mooring) {

@@ -57,11 +57,6 @@ fowt::OlocMethod method_of(const OlocArgs& a) {
   return m;
 }
 
-std::shared_ptr<const fowt::RotorTables> tables_of(const fowt::PlantDesign& d) {
-  return std::make_shared<const fowt::RotorTables>(
-      fowt::build_rotor_tables(d.blade ? fowt::blade_from_design(*d.blade) : fowt::baseline_blade()));
-}
-
 std::string out_path(const OlocArgs& a, const std::string& name) {
   if (a.out_dir.empty()) return {};
   std::filesystem::create_directories(a.out_dir);
@@ -70,7 +65,7 @@ std::string out_path(const OlocArgs& a, const std::string& name) {
 
 int run_oloc(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
   const fowt::PlantDesign d = fowt::cli::design_of(g);
-  const auto s = fowt::solve_oloc(d, tables_of(d), a.wind, settings_of(a), method_of(a));
+  const auto s = fowt::solve_oloc(d, fowt::rotor_tables_of(d), a.wind, settings_of(a), method_of(a));
   const auto& b = s.summary;
   std::string csv = out_path(a, "oloc_" + std::to_string(static_cast<int>(std::round(a.wind * 10))) + ".csv");
   if (!csv.empty() && s.ocp.solution.times().size() > 0) fowt::write_oloc_csv(csv, *s.problem, s.ocp.solution);
@@ -136,7 +131,7 @@ int run_aep(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
 int run_simulate(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
   const fowt::PlantDesign d = fowt::cli::design_of(g);
   const auto controls = fowt::read_controls_csv(a.controls_file);
-  const fowt::FowtPlant plant = fowt::make_bin_plant(d, tables_of(d), a.wind, method_of(a).mooring);
+  const fowt::FowtPlant plant = fowt::make_bin_plant(d, fowt::rotor_tables_of(d), a.wind, method_of(a).mooring);
   const auto stations = fowt::select_stress_stations(plant);
   const auto settings = settings_of(a);
   const auto start = fowt::oloc_initial_point(plant, plant.wind().speed(0.0), settings, stations);

@@ -40,14 +40,9 @@ fowt::OlocMethod method_of(const StudyArgs& a) {
   return m;
 }
 
-std::shared_ptr<const fowt::RotorTables> tables_of(const fowt::PlantDesign& d) {
-  return std::make_shared<const fowt::RotorTables>(
-      fowt::build_rotor_tables(d.blade ? fowt::blade_from_design(*d.blade) : fowt::baseline_blade()));
-}
-
 int run_power_curve(const GlobalOptions& g, const StudyArgs& a, std::ostream& out) {
   const fowt::PlantDesign d = fowt::cli::design_of(g);
-  const auto tables = tables_of(d);
+  const auto tables = fowt::rotor_tables_of(d);
   fowt::OlocSettings settings;
   settings.stress_limit = a.stress_limit_mpa * 1e6;
   settings.horizon = a.horizon;
@@ -117,7 +112,7 @@ int run_compare_cases(const GlobalOptions& g, const StudyArgs& a, std::ostream& 
                                                          : fowt::cli::design_of(g);
   const fowt::PlantDesign case2 = case_design(case1.tower.t_base, 0.028, fowt::TowerDesign::d_base,
                                               case1.tower.length);
-  const auto tables = tables_of(case1);
+  const auto tables = fowt::rotor_tables_of(case1);
   fowt::OlocSettings settings;
   settings.stress_limit = a.stress_limit_mpa * 1e6;
   fowt::OlocMethod method = method_of(a);
