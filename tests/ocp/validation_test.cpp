@@ -152,3 +152,15 @@ TEST(ProblemConcept, OptionalSizesDefaultToZero) {
 }
 
 }  // namespace
+
+namespace {
+// Uniform meshes of many intervals: K fractions 1/K would sum to 1 only within K eps.
+TEST(Mesh, UniformMeshesOfManyIntervalsAreValid) {
+  for (int k : {3, 7, 49999, 99999}) {
+    const auto m = tide::Mesh::uniform(k, 2);
+    EXPECT_EQ(m.intervals(), k);
+    EXPECT_EQ(m.breakpoint(k), 1.0);
+    EXPECT_NEAR(m.length(k - 1), 1.0 / k, 1e-15);
+  }
+}
+}  // namespace

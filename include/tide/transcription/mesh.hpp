@@ -22,8 +22,10 @@ class Mesh {
   static Mesh uniform(int intervals, int nodes_per_interval = 4) {
     TIDE_CHECK(intervals >= 1, MeshError,
                "mesh: number of intervals is " << intervals << "; expected at least 1");
-    std::vector<double> fractions(static_cast<std::size_t>(intervals), 1.0 / intervals);
-    return from_fractions(fractions, std::vector<int>(fractions.size(), nodes_per_interval));
+    // Breakpoints k/K (not K fractions 1/K, whose sum drifts from 1 by ~K eps).
+    std::vector<double> breakpoints(static_cast<std::size_t>(intervals) + 1);
+    for (int k = 0; k <= intervals; ++k) breakpoints[static_cast<std::size_t>(k)] = double(k) / intervals;
+    return from_breakpoints(breakpoints, std::vector<int>(breakpoints.size() - 1, nodes_per_interval));
   }
 
   /// Intervals of the given relative lengths (positive, summing to 1 within 1e-12)
@@ -47,8 +49,10 @@ class Mesh {
       sum += fractions[k];
       breakpoints.push_back(sum);
     }
-    TIDE_CHECK(std::abs(sum - 1.0) <= 1e-12, MeshError,
-               "mesh: interval fractions sum to " << sum << "; expected 1 (within 1e-12)");
+    // Rounding of a sum of K terms grows like K eps: allow it on top of 1e-12.
+    const double tolerance = 1e-12 + 4.0 * static_cast<double>(fractions.size()) * 2.220446049250313e-16;
+    TIDE_CHECK(std::abs(sum - 1.0) <= tolerance, MeshError,
+               "mesh: interval fractions sum to " << sum << "; expected 1 (within " << tolerance << ")");
     breakpoints.back() = 1.0;
     return Mesh(std::move(breakpoints), std::move(nodes));
   }

@@ -1,0 +1,433 @@
+/// @file bench_assembly.cpp
+/// @brief Microbenchmarks of derivative assembly (issue 3): for each problem (narrow
+/// cart-pole, wide quadrotor, and the FOWT example's inner problem when it is present),
+/// transcription (trapezoidal, Hermite-Simpson, Radau with 4
+/// nodes per interval) and mesh size (10^2 .. 10^5 collocation nodes), the time per call of
+/// tide's constraint values g, Jacobian values, Hessian-of-Lagrangian values and of building
+/// the NLP once, and, in the same binary on the same NLP and patterns, the baselines:
+/// compressed forward finite differences (GPOPS-II), Eigen's AutoDiffScalar (fixed and
+/// dynamic width; Drake) and ADOL-C's dense drivers on taped node functions (PSOPT).
+///
+/// Counters: nodes, nnz, ns_per_nnz, allocs_per_eval (heap allocations per call, from
+/// alloc_counter.hpp), check_err (a baseline's largest difference from tide's values, relative
+/// to the largest entry: asserted once before it is timed), and for the setup the retained
+/// and peak heap bytes per nonzero. The ratios jac/g and hess/g come from one run's JSON
+/// (benchmarks/assembly/make_table.py).
+///
+/// Layer: benchmarks. Run through scripts/run-benchmarks.sh.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <memory>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "alloc_counter.hpp"
+#include "baseline_eigen.hpp"
+#include "baseline_fd.hpp"
+#include "node_assembly.hpp"
+#include "problems.hpp"
+#include "tide/nlp/transcribed_nlp.hpp"
+#include "tide/transcription/transcription.hpp"
+#ifdef TIDE_BENCH_WITH_ADOLC
+#include "baseline_adolc.hpp"
+#endif
+#ifdef TIDE_BENCH_WITH_FOWT
+#include "fowt/oloc.hpp"
+#include "fowt/rotor_tables.hpp"
+#endif
+
+namespace {
+
+using tide::Index;
+using tide::transcription::Method;
+using tide::transcription::Mesh;
+
+// A baseline built on automatic differentiation must reproduce tide's values to rounding:
+// both evaluate the same node functions exactly, and differ only in the order of the
+// floating-point operations (relative differences of a few 1e-16 per operation).
+constexpr double kAdTolerance = 1e-8;
+// Forward differences with h = sqrt(eps) max(1, |z|): truncation h |f''| / 2 plus rounding
+// eps |f| / h, about 1e-8 relative for functions of order one with curvature of order one;
+// the cart-pole and quadrotor blocks reach |f''| / |f'| ~ 1e2, hence 1e-5.
+constexpr double kFdJacobianTolerance = 1e-5;
+// Second-order forward differences with h = eps^(1/3): truncation O(h |f'''|) plus rounding
+// O(eps |f| / h^2), both ~ 1e-5 relative for order-one data; 1e-3 leaves room for the
+// curvature of the models.
+constexpr double kFdHessianTolerance = 1e-3;
+
+enum class Impl { Tide, FiniteDifference, EigenFixed, EigenDynamic, Adolc };
+enum class What { Setup, G, Jac, Hess };
+
+const char* impl_name(Impl i) {
+  switch (i) {
+    case Impl::Tide: return "tide";
+    case Impl::FiniteDifference: return "fd";
+    case Impl::EigenFixed: return "eigen_fixed";
+    case Impl::EigenDynamic: return "eigen_dynamic";
+    case Impl::Adolc: return "adolc";
+  }
+  return "?";
+}
+const char* what_name(What w) {
+  switch (w) {
+    case What::Setup: return "setup";
+    case What::G: return "g";
+    case What::Jac: return "jac";
+    case What::Hess: return "hess";
+  }
+  return "?";
+}
+
+/// K equal intervals with n nodes each, from the breakpoints k / K. (Mesh::uniform(K) throws
+/// for K >= ~5e4: its K fractions 1/K sum to 1 only within ~K eps, above the 1e-12 that
+/// Mesh::from_fractions accepts; from_breakpoints renormalises the fractions first.)
+Mesh uniform_mesh(int intervals, int nodes_per_interval) {
+  std::vector<double> breakpoints(static_cast<std::size_t>(intervals) + 1);
+  for (int k = 0; k <= intervals; ++k) breakpoints[k] = static_cast<double>(k) / intervals;
+  breakpoints.back() = 1.0;
+  return Mesh::from_breakpoints(breakpoints, {nodes_per_interval});
+}
+
+/// A mesh with about `nodes` collocation nodes for the method.
+Mesh mesh_for(Method m, int nodes) {
+  switch (m) {
+    case Method::Trapezoidal: return uniform_mesh(nodes - 1, 1);           // K + 1 nodes
+    case Method::HermiteSimpson: return uniform_mesh((nodes - 1) / 2, 1);  // 2 K + 1 nodes
+    case Method::Radau: return uniform_mesh(nodes / 4, 4);                 // 4 K nodes
+  }
+  return Mesh::uniform(1);
+}
+
+/// Largest |a - b| relative to the largest |b|.
+double relative_error(std::span<const double> a, std::span<const double> b) {
+  double diff = 0, scale = 0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    diff = std::max(diff, std::abs(a[k] - b[k]));
+    scale = std::max(scale, std::abs(b[k]));
+  }
+  return diff / std::max(scale, 1e-300);
+}
+
+/// The problems: the bench ones are default-constructible; the FOWT inner problem is built
+/// from the baseline design under the 11 m/s bin's wind (as fowt::solve_oloc builds it, with
+/// the neural-network mooring), once.
+template <class P>
+P make_problem() {
+  return P{};
+}
+template <class P>
+const char* problem_name() {
+  return P::name;
+}
+/// Whether the AD baselines (Eigen, ADOL-C) can evaluate P's model code.
+template <class P>
+inline constexpr bool ad_baselines_for = true;
+
+#ifdef TIDE_BENCH_WITH_FOWT
+template <>
+fowt::FowtOcp make_problem<fowt::FowtOcp>() {
+  static const fowt::FowtOcp ocp = [] {
+    const fowt::PlantDesign design = fowt::baseline_design();
+    fowt::PlantOptions options;
+    options.mooring = fowt::MooringModelKind::NeuralNetwork;
+    const fowt::FowtPlant plant(design, fowt::rotor_tables_for(design),
+                                fowt::WindProfile::paper_family(11.0, design.tower.length), options);
+    const fowt::StressStationSelection stations = fowt::select_stress_stations(plant);
+    const fowt::OlocSettings settings;
+    const auto start = fowt::oloc_initial_point(plant, plant.wind().speed(0.0), settings, stations);
+    return fowt::FowtOcp(plant, start.equilibrium.state, settings, stations);
+  }();
+  return ocp;
+}
+template <>
+const char* problem_name<fowt::FowtOcp>() {
+  return "fowt";
+}
+// The plant's model code (rotor tables, mooring network) is written for tide's scalars.
+template <>
+inline constexpr bool ad_baselines_for<fowt::FowtOcp> = false;
+#endif
+
+struct AnyContext {
+  virtual ~AnyContext() = default;
+};
+
+/// One NLP with its evaluation point, buffers, tide's reference values and the baselines
+/// (built on first use). Only one context lives at a time (the 10^5-node ones are large).
+template <class P>
+struct Context : AnyContext {
+  using Nlp = tide::nlp::TranscribedNlp<P>;
+  P problem;
+  Nlp nlp;
+  std::vector<double> x, lambda, g, jac, hess, ref_jac, ref_hess;
+  double sigma = 1.0;
+  std::unique_ptr<bench::NodeAssembly<P>> assembly;
+  std::unique_ptr<bench::FiniteDifferenceBaseline<P>> fd;
+  std::shared_ptr<void> eigen_fixed, eigen_dynamic, adolc;  // typed in bench_eval
+
+  Context(Method m, int nodes)
+      : problem(make_problem<P>()), nlp(problem, m, mesh_for(m, nodes), problem.guess()) {
+    const auto n = static_cast<std::size_t>(nlp.variables());
+    x.resize(n);
+    nlp.initial_point(x);
+    std::mt19937_64 rng(20261213);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (auto& v : x) v += 0.01 * unit(rng);
+    lambda.resize(static_cast<std::size_t>(nlp.constraints()));
+    for (auto& v : lambda) v = unit(rng);
+    g.resize(lambda.size());
+    jac.resize(static_cast<std::size_t>(nlp.jacobian_nonzeros()));
+    hess.resize(static_cast<std::size_t>(nlp.hessian_nonzeros()));
+    ref_jac = jac;
+    ref_hess = hess;
+    nlp.jacobian_values(x, ref_jac);
+    nlp.hessian_values(x, sigma, lambda, ref_hess);
+  }
+  bench::NodeAssembly<P>& node_assembly() {
+    if (!assembly) assembly = std::make_unique<bench::NodeAssembly<P>>(nlp);
+    return *assembly;
+  }
+};
+
+std::unique_ptr<AnyContext> g_context;
+std::string g_context_key;
+
+template <class P>
+Context<P>& context(Method m, int nodes) {
+  const std::string key = std::string(problem_name<P>()) + "/" + to_string(m) + "/" + std::to_string(nodes);
+  if (key != g_context_key) {
+    g_context.reset();
+    g_context_key.clear();
+    g_context = std::make_unique<Context<P>>(m, nodes);
+    g_context_key = key;
+  }
+  return static_cast<Context<P>&>(*g_context);
+}
+
+void set_common_counters(benchmark::State& state, int nodes, Index nnz, std::size_t allocations) {
+  state.counters["nodes"] = nodes;
+  state.counters["nnz"] = static_cast<double>(nnz);
+  state.counters["ns_per_nnz"] = benchmark::Counter(
+      static_cast<double>(nnz) * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                           benchmark::Counter::kInvert);
+  state.counters["allocs_per_eval"] =
+      static_cast<double>(allocations) / static_cast<double>(state.iterations());
+}
+
+/// Building the NLP once: patterns, scatter maps, scales (tide only).
+template <class P>
+void bench_setup(benchmark::State& state, Method m, int nodes) {
+  g_context.reset();  // free the previous NLP before measuring memory
+  g_context_key.clear();
+  const P problem = make_problem<P>();
+  const Mesh mesh = mesh_for(m, nodes);
+  const auto guess = problem.guess();
+  std::size_t allocations = 0, retained = 0, peak = 0;
+  Index nnz = 0;
+  int n_nodes = 0;
+  for (auto _ : state) {
+    const auto before = bench::alloc::now();
+    bench::alloc::reset_peak();
+    auto nlp = std::make_unique<tide::nlp::TranscribedNlp<P>>(problem, m, mesh, guess);
+    benchmark::DoNotOptimize(nlp.get());
+    state.PauseTiming();
+    const auto after = bench::alloc::now();
+    allocations += after.allocations - before.allocations;
+    retained = after.live - before.live;
+    peak = after.peak - before.live;
+    nnz = nlp->jacobian_nonzeros() + nlp->hessian_nonzeros();
+    n_nodes = nlp->collocation_count();
+    nlp.reset();
+    state.ResumeTiming();
+  }
+  set_common_counters(state, n_nodes, nnz, allocations);
+  state.counters["retained_bytes_per_nnz"] = static_cast<double>(retained) / static_cast<double>(nnz);
+  state.counters["peak_bytes_per_nnz"] = static_cast<double>(peak) / static_cast<double>(nnz);
+}
+
+/// Runs `eval` in the timed loop and sets the counters.
+template <class F>
+void timed(benchmark::State& state, int nodes, Index nnz, F&& eval) {
+  const auto before = bench::alloc::now();
+  for (auto _ : state) {
+    eval();
+    benchmark::ClobberMemory();
+  }
+  const auto after = bench::alloc::now();
+  set_common_counters(state, nodes, nnz, after.allocations - before.allocations);
+}
+
+/// Evaluates a baseline once, compares with tide's values (skips the benchmark with an
+/// error if they differ), then times it.
+template <class P, class B>
+void bench_baseline(benchmark::State& state, Context<P>& c, B& baseline, What w, double tol) {
+  const int nodes = c.nlp.collocation_count();
+  if (w == What::Jac) {
+    baseline.jacobian_values(c.x, c.jac);
+    const double err = relative_error(c.jac, c.ref_jac);
+    state.counters["check_err"] = err;
+    if (!(err <= tol)) {
+      state.SkipWithError(("Jacobian differs from tide's by " + std::to_string(err)).c_str());
+      return;
+    }
+    timed(state, nodes, c.nlp.jacobian_nonzeros(), [&] {
+      baseline.jacobian_values(c.x, c.jac);
+      benchmark::DoNotOptimize(c.jac.data());
+    });
+  } else {
+    baseline.hessian_values(c.x, c.sigma, c.lambda, c.hess);
+    const double err = relative_error(c.hess, c.ref_hess);
+    state.counters["check_err"] = err;
+    if (!(err <= tol)) {
+      state.SkipWithError(("Hessian differs from tide's by " + std::to_string(err)).c_str());
+      return;
+    }
+    timed(state, nodes, c.nlp.hessian_nonzeros(), [&] {
+      baseline.hessian_values(c.x, c.sigma, c.lambda, c.hess);
+      benchmark::DoNotOptimize(c.hess.data());
+    });
+  }
+}
+
+template <class P>
+void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl impl, What w) {
+  if (w == What::Setup) return bench_setup<P>(state, m, nodes);
+  Context<P>& c = context<P>(m, nodes);
+  const int n_nodes = c.nlp.collocation_count();
+  switch (impl) {
+    case Impl::Tide:
+      if (w == What::G)
+        timed(state, n_nodes, c.nlp.constraints(), [&] {
+          c.nlp.constraint_values(c.x, c.g);
+          benchmark::DoNotOptimize(c.g.data());
+        });
+      else if (w == What::Jac)
+        timed(state, n_nodes, c.nlp.jacobian_nonzeros(), [&] {
+          c.nlp.jacobian_values(c.x, c.jac);
+          benchmark::DoNotOptimize(c.jac.data());
+        });
+      else
+        timed(state, n_nodes, c.nlp.hessian_nonzeros(), [&] {
+          c.nlp.hessian_values(c.x, c.sigma, c.lambda, c.hess);
+          benchmark::DoNotOptimize(c.hess.data());
+        });
+      return;
+    case Impl::FiniteDifference:
+      if (!c.fd) c.fd = std::make_unique<bench::FiniteDifferenceBaseline<P>>(c.node_assembly());
+      return bench_baseline(state, c, *c.fd, w,
+                            w == What::Jac ? kFdJacobianTolerance : kFdHessianTolerance);
+    default:
+      break;
+  }
+  if constexpr (ad_baselines_for<P>) {
+    using EigenFixed = bench::EigenAutoDiffBaseline<P, false>;
+    using EigenDynamic = bench::EigenAutoDiffBaseline<P, true>;
+    switch (impl) {
+      case Impl::EigenFixed:
+        if (!c.eigen_fixed) c.eigen_fixed = std::make_shared<EigenFixed>(c.node_assembly());
+        return bench_baseline(state, c, *std::static_pointer_cast<EigenFixed>(c.eigen_fixed), w,
+                              kAdTolerance);
+      case Impl::EigenDynamic:
+        if (!c.eigen_dynamic) c.eigen_dynamic = std::make_shared<EigenDynamic>(c.node_assembly());
+        return bench_baseline(state, c, *std::static_pointer_cast<EigenDynamic>(c.eigen_dynamic),
+                              w, kAdTolerance);
+      case Impl::Adolc:
+#ifdef TIDE_BENCH_WITH_ADOLC
+        if (!c.adolc) c.adolc = std::make_shared<bench::AdolcBaseline<P>>(c.node_assembly());
+        return bench_baseline(state, c, *std::static_pointer_cast<bench::AdolcBaseline<P>>(c.adolc),
+                              w, kAdTolerance);
+#else
+        break;
+#endif
+      default:
+        break;
+    }
+  }
+  state.SkipWithError("baseline not available for this problem");
+}
+
+/// A tide error (bad mesh, ...) fails this benchmark, not the whole run.
+template <class P>
+void bench_eval(benchmark::State& state, Method m, int nodes, Impl impl, What w) {
+  try {
+    bench_eval_unguarded<P>(state, m, nodes, impl, w);
+  } catch (const std::exception& e) {
+    g_context.reset();
+    g_context_key.clear();
+    state.SkipWithError(e.what());
+  }
+}
+
+/// Mesh sizes: 10^2 .. 10^5 collocation nodes; TIDE_BENCH_MAX_NODES lowers the top size
+/// (quick runs while developing).
+std::vector<int> mesh_sizes() {
+  long top = 100000;
+  if (const char* env = std::getenv("TIDE_BENCH_MAX_NODES")) top = std::atol(env);
+  std::vector<int> sizes;
+  for (int n = 100; n <= top; n *= 10) sizes.push_back(n);
+  return sizes;
+}
+
+/// Registers every benchmark of problem P on meshes of at most `max_nodes` nodes.
+template <class P>
+void register_problem(int max_nodes = 100000) {
+  std::vector<Impl> baselines = {Impl::FiniteDifference};
+  if constexpr (ad_baselines_for<P>) {
+    baselines.push_back(Impl::EigenFixed);
+    baselines.push_back(Impl::EigenDynamic);
+#ifdef TIDE_BENCH_WITH_ADOLC
+    baselines.push_back(Impl::Adolc);
+#endif
+  }
+  for (Method m : {Method::Trapezoidal, Method::HermiteSimpson, Method::Radau})
+    for (int nodes : mesh_sizes()) {
+      if (nodes > max_nodes) continue;
+      // Few repetitions for the big meshes: a call there takes milliseconds to seconds.
+      const double min_time = nodes >= 100000 ? 0.05 : 0.2;
+      auto add = [&](Impl impl, What w) {
+        const std::string name = std::string(problem_name<P>()) + "/" + to_string(m) + "/" + impl_name(impl) +
+                                 "/" + what_name(w) + "/" + std::to_string(nodes);
+        benchmark::RegisterBenchmark(name.c_str(), bench_eval<P>, m, nodes, impl, w)
+            ->Unit(benchmark::kMicrosecond)
+            ->MinTime(min_time);
+      };
+      add(Impl::Tide, What::Setup);
+      add(Impl::Tide, What::G);
+      add(Impl::Tide, What::Jac);
+      add(Impl::Tide, What::Hess);
+      for (Impl b : baselines) {
+        add(b, What::Jac);
+        add(b, What::Hess);
+      }
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_problem<bench::CartPole>();
+  register_problem<bench::Quadrotor>();
+#ifdef TIDE_BENCH_WITH_FOWT
+  // The FOWT model costs ~5 us per node evaluation (about 50x the quadrotor's): up to 10^4
+  // nodes, so that a full run stays within a quarter of an hour.
+  register_problem<fowt::FowtOcp>(10000);
+#endif
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("tide_adolc", 
+#ifdef TIDE_BENCH_WITH_ADOLC
+                              "yes"
+#else
+                              "no"
+#endif
+  );
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  g_context.reset();
+  return 0;
+}

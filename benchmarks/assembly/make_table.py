@@ -1,0 +1,247 @@
+#!/usr/bin/env python3
+"""Turns the Google Benchmark JSON of tide_bench_assembly (and optionally tide_bench_dual)
+into the markdown tables of docs/benchmarks.md (assembly section).
+
+Usage: make_table.py ASSEMBLY_JSON [DUAL_JSON]   (writes markdown to stdout)
+
+Python 3 standard library only. Times are CPU times per call. When the run has repetitions,
+the median aggregate is used. All ratios are computed from the one JSON file, i.e. from
+measurements of the same run.
+"""
+import json
+import sys
+
+METHODS = ["trapezoidal", "hermite-simpson", "radau"]
+BASELINES = [("fd", "FD (GPOPS-II)"), ("eigen_fixed", "Eigen AD fixed"),
+             ("eigen_dynamic", "Eigen AD dynamic"), ("adolc", "ADOL-C")]
+TO_US = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}
+
+
+def load(path):
+    with open(path) as f:
+        data = json.load(f)
+    has_aggregates = any(b.get("run_type") == "aggregate" for b in data["benchmarks"])
+    rows = {}
+    for b in data["benchmarks"]:
+        if has_aggregates:
+            if b.get("run_type") != "aggregate" or b.get("aggregate_name") != "median":
+                continue
+            name = b["run_name"]
+        else:
+            name = b.get("run_name", b["name"])
+        if b.get("error_occurred"):
+            rows[name.split("/min_time")[0]] = {"error": b.get("error_message", "error")}
+            continue
+        rec = dict(b)
+        rec["cpu_us"] = b["cpu_time"] * TO_US[b.get("time_unit", "ns")]
+        rows[name.split("/min_time")[0]] = rec
+    return data.get("context", {}), rows
+
+
+def fmt_time(us):
+    if us is None:
+        return "-"
+    if us >= 1e6:
+        return "%.2f s" % (us / 1e6)
+    if us >= 1e3:
+        return "%.2f ms" % (us / 1e3)
+    return "%.1f us" % us
+
+
+def fmt(x, digits=1):
+    return "-" if x is None else ("%.*f" % (digits, x))
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    context, rows = load(sys.argv[1])
+    get = lambda *k: rows.get("/".join(str(p) for p in k))
+    problems = []
+    for name in rows:
+        p = name.split("/")[0]
+        if p not in problems:
+            problems.append(p)
+    sizes = sorted({int(n.split("/")[-1]) for n in rows})
+    out = []
+    w = out.append
+    w("Machine: %s, %s CPUs at %s MHz, load average at start %s; Google Benchmark library "
+      "build: %s (Debian's package; tide's code is -O3 Release); date %s." % (context.get("host_name", "?"), context.get("num_cpus", "?"),
+                    context.get("mhz_per_cpu", "?"),
+                    ", ".join("%.2f" % v for v in context.get("load_avg", [])),
+                    context.get("library_build_type", "?"), context.get("date", "?")))
+    w("")
+
+    def t(p, m, impl, what, n):
+        r = get(p, m, impl, what, n)
+        return None if r is None or "error" in r else r["cpu_us"]
+
+    def c(p, m, impl, what, n, key):
+        r = get(p, m, impl, what, n)
+        return None if r is None or "error" in r else r.get(key)
+
+    # ---- tide: times, ratios, ns per nonzero, memory, allocations -------------------------
+    w("### tide: time per call, ratios to one g evaluation, cost per nonzero")
+    w("")
+    w("| problem | method | nodes | setup | g | Jacobian | Hessian | jac/g | hess/g | "
+      "ns/nnz jac | ns/nnz hess | setup bytes/nnz (retained / peak) | allocs per eval g/jac/hess |")
+    w("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for p in problems:
+        for m in METHODS:
+            for n in sizes:
+                g = t(p, m, "tide", "g", n)
+                if g is None:
+                    continue
+                j = t(p, m, "tide", "jac", n)
+                h = t(p, m, "tide", "hess", n)
+                s = t(p, m, "tide", "setup", n)
+                allocs = "/".join(fmt(c(p, m, "tide", x, n, "allocs_per_eval"), 0)
+                                  for x in ("g", "jac", "hess"))
+                w("| %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s | %s |" % (
+                    p, m, int(c(p, m, "tide", "g", n, "nodes") or n), fmt_time(s), fmt_time(g),
+                    fmt_time(j), fmt_time(h),
+                    fmt(j / g if j and g else None), fmt(h / g if h and g else None),
+                    fmt(c(p, m, "tide", "jac", n, "ns_per_nnz"), 2),
+                    fmt(c(p, m, "tide", "hess", n, "ns_per_nnz"), 1),
+                    fmt(c(p, m, "tide", "setup", n, "retained_bytes_per_nnz"), 0),
+                    fmt(c(p, m, "tide", "setup", n, "peak_bytes_per_nnz"), 0), allocs))
+    w("")
+
+    # ---- baselines -------------------------------------------------------------------------
+    w("### Baselines on the same NLP and patterns: time per call and tide's speed-up "
+      "(baseline time / tide time)")
+    w("")
+    for what, label in (("jac", "Jacobian"), ("hess", "Hessian of the Lagrangian")):
+        w("%s:" % label)
+        w("")
+        w("| problem | method | nodes | tide | " +
+          " | ".join("%s (x)" % b[1] for b in BASELINES) + " | allocs per eval (" +
+          ", ".join(b[0] for b in BASELINES) + ") |")
+        w("|---|---|---:|---:|" + "---:|" * len(BASELINES) + "---|")
+        for p in problems:
+            for m in METHODS:
+                for n in sizes:
+                    tt = t(p, m, "tide", what, n)
+                    if tt is None:
+                        continue
+                    cells = []
+                    for b, _ in BASELINES:
+                        r = get(p, m, b, what, n)
+                        if r is None:
+                            cells.append("not run")
+                        elif "error" in r:
+                            cells.append("error: " + r["error"])
+                        else:
+                            cells.append("%s (%.1fx)" % (fmt_time(r["cpu_us"]), r["cpu_us"] / tt))
+                    allocs = ", ".join(fmt(c(p, m, b, what, n, "allocs_per_eval"), 0)
+                                       for b, _ in BASELINES)
+                    w("| %s | %s | %d | %s | %s | %s |" % (p, m, n, fmt_time(tt), " | ".join(cells),
+                                                           allocs))
+        w("")
+
+    # ---- scaling ---------------------------------------------------------------------------
+    big = [n for n in sizes if n >= 1000]
+    w("### Linear scaling: ns per nonzero (and setup bytes per nonzero) from %s to %s nodes, "
+      "largest deviation from the value at %s nodes" % (big[0] if big else "-",
+                                                      big[-1] if big else "-",
+                                                      big[0] if big else "-"))
+    w("")
+    w("| problem | method | setup ns/nnz | g ns/row | jac ns/nnz | hess ns/nnz | retained bytes/nnz |")
+    w("|---|---|---|---|---|---|---|")
+    scaling = {}
+    for p in problems:
+        for m in METHODS:
+            cells = []
+            for what, key in (("setup", "ns_per_nnz"), ("g", "ns_per_nnz"), ("jac", "ns_per_nnz"),
+                              ("hess", "ns_per_nnz"), ("setup", "retained_bytes_per_nnz")):
+                vals = [c(p, m, "tide", what, n, key) for n in big]
+                vals = [v for v in vals if v is not None]
+                if len(vals) < 2:
+                    cells.append("-")
+                    continue
+                dev = max(abs(v / vals[0] - 1) for v in vals)
+                scaling[(p, m, what, key)] = dev
+                cells.append("%s (%+.0f%%)" % (" / ".join(fmt(v, 2) for v in vals),
+                                               100 * max((v / vals[0] - 1 for v in vals), key=abs)))
+            w("| %s | %s | %s |" % (p, m, " | ".join(cells)))
+    w("")
+
+    # ---- targets ---------------------------------------------------------------------------
+    w("### Targets of issue 3, checked on this run")
+    w("")
+    checks = []
+    for p in problems:
+        for m in METHODS:
+            for n in sizes:
+                g = t(p, m, "tide", "g", n)
+                if g is None:
+                    continue
+                j, h = t(p, m, "tide", "jac", n), t(p, m, "tide", "hess", n)
+                if n >= 1000:
+                    checks.append(("jac/g <= 4", "%s %s %d" % (p, m, n), j / g, j / g <= 4))
+                    checks.append(("hess/g <= 20", "%s %s %d" % (p, m, n), h / g, h / g <= 20))
+                for what, tt in (("jac", j), ("hess", h)):
+                    for b, need in (("adolc", 5), ("eigen_fixed", 2), ("eigen_dynamic", 2)):
+                        bt = t(p, m, b, what, n)
+                        if bt is not None:
+                            checks.append(("%s: >= %dx faster than %s" % (what, need, b),
+                                           "%s %s %d" % (p, m, n), bt / tt, bt / tt >= need))
+                for what in ("g", "jac", "hess"):
+                    a = c(p, m, "tide", what, n, "allocs_per_eval")
+                    if a is not None:
+                        checks.append(("zero allocations per evaluation (%s)" % what,
+                                       "%s %s %d" % (p, m, n), a, a == 0))
+    for (p, m, what, key), dev in scaling.items():
+        label = "memory" if key == "retained_bytes_per_nnz" else "time"
+        checks.append(("%s per nonzero flat within 25%% (%s)" % (label, what), "%s %s" % (p, m),
+                       dev, dev <= 0.25))
+    groups = {}
+    for target, where, value, ok in checks:
+        groups.setdefault(target, []).append((where, value, ok))
+    w("| target | met | missed (where, value) |")
+    w("|---|---:|---|")
+    for target, items in groups.items():
+        missed = [(wh, v) for wh, v, ok in items if not ok]
+        shown = "; ".join("%s: %.2f" % mv for mv in missed[:8])
+        if len(missed) > 8:
+            shown += "; ... (%d more)" % (len(missed) - 8)
+        w("| %s | %d of %d | %s |" % (target, len(items) - len(missed), len(items), shown or "-"))
+    w("")
+
+    # ---- dual throughput -------------------------------------------------------------------
+    if len(sys.argv) > 2:
+        _, drows = load(sys.argv[2])
+        w("### Dual-number throughput by width (tide_bench_dual): ns per operation, and the "
+          "ratio to the same operation on double")
+        w("")
+        ops = []
+        for name in drows:
+            op = name.split("/")[1]
+            if op not in ops:
+                ops.append(op)
+        w("| scalar | width | " + " | ".join("%s ns (x double)" % op for op in ops) +
+          " | mix ns per component |")
+        w("|---|---:|" + "---:|" * len(ops) + "---:|")
+        kinds = []
+        for name in drows:
+            _, _, kind, width = name.split("/")
+            if (kind, int(width)) not in kinds:
+                kinds.append((kind, int(width)))
+        for kind, width in kinds:
+            cells = []
+            for op in ops:
+                r = drows.get("dual/%s/%s/%d" % (op, kind, width))
+                base = drows.get("dual/%s/double/0" % op)
+                if r is None or "error" in r:
+                    cells.append("-")
+                    continue
+                cells.append("%.2f (%.1fx)" % (r["ns_per_op"], r["ns_per_op"] / base["ns_per_op"]))
+            mix = drows.get("dual/mix/%s/%d" % (kind, width))
+            w("| %s | %d | %s | %s |" % (kind, width, " | ".join(cells),
+                                         fmt(mix.get("ns_per_op_per_component") if mix else None, 3)))
+        w("")
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
