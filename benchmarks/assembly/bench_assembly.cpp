@@ -60,12 +60,16 @@ constexpr double kFdJacobianTolerance = 1e-5;
 // curvature of the models.
 constexpr double kFdHessianTolerance = 1e-3;
 
-enum class Impl { Tide, FiniteDifference, EigenFixed, EigenDynamic, Adolc };
+/// Tide: tide as set up (its own choice of node Hessian); TideSymDual2 / TideTaped: tide's
+/// Hessian with the node Hessian method forced, to show the choice.
+enum class Impl { Tide, TideSymDual2, TideTaped, FiniteDifference, EigenFixed, EigenDynamic, Adolc };
 enum class What { Setup, G, Jac, Hess };
 
 const char* impl_name(Impl i) {
   switch (i) {
     case Impl::Tide: return "tide";
+    case Impl::TideSymDual2: return "tide_symdual2";
+    case Impl::TideTaped: return "tide_taped";
     case Impl::FiniteDifference: return "fd";
     case Impl::EigenFixed: return "eigen_fixed";
     case Impl::EigenDynamic: return "eigen_dynamic";
@@ -363,12 +367,37 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
           c.nlp.hessian_values(c.x, c.sigma, c.lambda, c.hess);
           benchmark::DoNotOptimize(c.hess.data());
         });
-        // Inputs in a nonzero second derivative, and the SymDual2 width evaluated, of W.
+        // Inputs in a nonzero second derivative, the SymDual2 width, the star colours and the
+        // Taped width, of W; which of the two the setup chose (1: forward-over-reverse).
         state.counters["node_width"] = c.nlp.W;
         state.counters["hess_inputs"] = c.nlp.hessian_inputs();
         state.counters["hess_seed_width"] = c.nlp.hessian_seed_width();
+        state.counters["hess_colours"] = c.nlp.hessian_colours();
+        state.counters["hess_taped_width"] = c.nlp.hessian_taped_width();
+        state.counters["hess_taped"] =
+            c.nlp.node_hessian() == tide::nlp::NodeHessian::forward_over_reverse ? 1 : 0;
       }
       return;
+    case Impl::TideSymDual2:
+    case Impl::TideTaped: {
+      const auto chosen = c.nlp.node_hessian();
+      c.nlp.set_node_hessian(impl == Impl::TideTaped ? tide::nlp::NodeHessian::forward_over_reverse
+                                                     : tide::nlp::NodeHessian::symmetric_dual);
+      c.nlp.hessian_values(c.x, c.sigma, c.lambda, c.hess);
+      const double err = relative_error(c.hess, c.ref_hess);
+      if (err > 1e-12) {
+        c.nlp.set_node_hessian(chosen);
+        state.SkipWithError(("Hessian differs from the setup's method by " + std::to_string(err)).c_str());
+        return;
+      }
+      timed(state, n_nodes, c.nlp.hessian_nonzeros(), [&] {
+        c.nlp.hessian_values(c.x, c.sigma, c.lambda, c.hess);
+        benchmark::DoNotOptimize(c.hess.data());
+      });
+      state.counters["check_err"] = err;
+      c.nlp.set_node_hessian(chosen);
+      return;
+    }
     case Impl::FiniteDifference:
       if (!c.fd) c.fd = std::make_unique<bench::FiniteDifferenceBaseline<P>>(c.node_assembly());
       return bench_baseline(state, c, *c.fd, w,
@@ -452,6 +481,8 @@ void register_problem(int max_nodes = 100000) {
       add(Impl::Tide, What::G);
       add(Impl::Tide, What::Jac);
       add(Impl::Tide, What::Hess);
+      add(Impl::TideSymDual2, What::Hess);
+      add(Impl::TideTaped, What::Hess);
       for (Impl b : baselines) {
         add(b, What::Jac);
         add(b, What::Hess);

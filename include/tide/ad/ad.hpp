@@ -11,4 +11,5 @@
 #include <tide/ad/eigen.hpp>
 #include <tide/ad/sparsity.hpp>
 #include <tide/ad/sym_dual2.hpp>
+#include <tide/ad/tape.hpp>
 #include <tide/ad/compose.hpp>

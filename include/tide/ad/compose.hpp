@@ -24,6 +24,7 @@
 #include "tide/ad/dual.hpp"
 #include "tide/ad/sparsity.hpp"
 #include "tide/ad/sym_dual2.hpp"
+#include "tide/ad/tape.hpp"
 
 namespace tide::ad {
 
@@ -41,8 +42,8 @@ struct IsSparsity<SparsityScalar<N>> : std::true_type {};
 /// f(y) for y of scalar T, with f differentiated locally at width M.
 template <int M, class T, class F>
 auto compose(const F& f, const std::array<T, M>& y) {
-  if constexpr (std::is_arithmetic_v<T>) {
-    return f(y);
+  if constexpr (std::is_arithmetic_v<T> || detail::IsTaped<T>::value) {
+    return f(y);  // a Taped sub-model is recorded like the rest of the function
   } else if constexpr (detail::IsDual2<T>::value) {
     constexpr int N = T::width;
     using Local = Dual2<M>;

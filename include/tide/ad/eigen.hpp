@@ -1,6 +1,6 @@
 /// @file eigen.hpp
 /// @brief Eigen integration of the ad scalars: `Eigen::NumTraits` for `Dual<T, N>`,
-///        `SymDual2<N>` and `SparsityScalar<N>`, and `Eigen::ScalarBinaryOpTraits` so that they mix with
+///        `SymDual2<N>`, `SparsityScalar<N>` and `Taped<N>`, and `Eigen::ScalarBinaryOpTraits` so that they mix with
 ///        double (and a nested Dual with its inner Dual) in Eigen expressions.
 ///
 /// Layer: ad (uses ad/dual.hpp, ad/dual_math.hpp, ad/sym_dual2.hpp, ad/sparsity.hpp and
@@ -23,6 +23,7 @@
 #include <tide/ad/dual_math.hpp>
 #include <tide/ad/sparsity.hpp>
 #include <tide/ad/sym_dual2.hpp>
+#include <tide/ad/tape.hpp>
 
 namespace Eigen {
 
@@ -91,6 +92,32 @@ struct NumTraits<tide::ad::SymDual2<N>> : tide_detail::DoubleLikeNumTraits<tide:
     AddCost = 1 + N + N * (N + 1) / 2,
     MulCost = 4 * (1 + N + N * (N + 1) / 2)
   };
+};
+
+/// Numeric traits of the recording scalar (its value is a Dual<double, N>; RequireInitialization
+/// = 1: a default Taped is a constant 0 that refers to no tape).
+template <int N>
+struct NumTraits<tide::ad::Taped<N>> : tide_detail::DoubleLikeNumTraits<tide::ad::Taped<N>> {
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = N + 3,
+    AddCost = N + 3,
+    MulCost = 3 * N + 5
+  };
+};
+
+/// Taped op double -> Taped.
+template <int N, class BinaryOp>
+struct ScalarBinaryOpTraits<tide::ad::Taped<N>, double, BinaryOp> {
+  using ReturnType = tide::ad::Taped<N>;
+};
+/// double op Taped -> Taped.
+template <int N, class BinaryOp>
+struct ScalarBinaryOpTraits<double, tide::ad::Taped<N>, BinaryOp> {
+  using ReturnType = tide::ad::Taped<N>;
 };
 
 /// SymDual2 op double -> SymDual2.

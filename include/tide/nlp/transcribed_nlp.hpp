@@ -45,6 +45,12 @@
 
 namespace tide::nlp {
 
+/// How the Lagrangian Hessian blocks of the node terms are evaluated; both are exact.
+enum class NodeHessian {
+  symmetric_dual,        ///< one forward pass with SymDual2<Q>: O(Q^2) per operation
+  forward_over_reverse,  ///< Taped<Q>: record, one reverse sweep; O(Q) per operation
+};
+
 template <class P>
 class TranscribedNlp {
   static_assert(ocp::check_problem<P>());
@@ -209,9 +215,15 @@ class TranscribedNlp {
     const double* x = unscale(xs);
     for (Index k : hess_unwritten_) values[k] = 0;
     const double sigma_u = sigma / scales_.objective;
-    with_node_width(hess_width_, [&](auto width) {
-      hessian_nodes<decltype(width)::value>(x, sigma_u, lambda, values.data());
-    });
+    if (node_hessian_ == NodeHessian::forward_over_reverse) {
+      with_node_width(hess_taped_width_, [&](auto width) {
+        hessian_nodes_taped<decltype(width)::value>(x, sigma_u, lambda, values.data());
+      });
+    } else {
+      with_node_width(hess_width_, [&](auto width) {
+        hessian_nodes<decltype(width)::value>(x, sigma_u, lambda, values.data());
+      });
+    }
     if constexpr (nb > 0 || has_terminal_cost) {
       std::array<Jet2B, Wb> zb;
       load_boundary(x, zb.data());
@@ -249,8 +261,28 @@ class TranscribedNlp {
   int jacobian_seed_width() const { return jac_width_; }
   /// Node inputs that appear in a nonzero second derivative of the node terms.
   int hessian_inputs() const { return hess_inputs_; }
-  /// Width Q of the SymDual2<Q> that evaluates the node Hessian blocks (>= hessian_inputs()).
+  /// Width Q of the SymDual2<Q> or Taped<Q> that evaluates the node Hessian blocks
+  /// (>= hessian_inputs()).
   int hessian_seed_width() const { return hess_width_; }
+  /// How the node Hessian blocks are evaluated (chosen at setup, see default_node_hessian()).
+  NodeHessian node_hessian() const { return node_hessian_; }
+  /// Overrides the choice of setup; both give the exact Hessian (equal to rounding).
+  void set_node_hessian(NodeHessian method) {
+    if (method == node_hessian_) return;
+    node_hessian_ = method;
+    build_node_hessian_map();
+  }
+  /// Colours of the star colouring of the node Hessian (tangents of forward-over-reverse).
+  int hessian_colours() const { return hess_colours_; }
+  /// Width of the Taped<P> of forward-over-reverse (>= hessian_colours()).
+  int hessian_taped_width() const { return hess_taped_width_; }
+  /// The setup's choice for Q Hessian inputs: SymDual2 carries 1 + Q + Q (Q + 1) / 2 numbers
+  /// through each operation, forward-over-reverse about 4 (Q + 1) (the recorded partials and
+  /// the sweep) plus the tape's traffic; measured on the benchmark problems
+  /// (docs/benchmarks.md), the tape wins from Q = 12 on.
+  static constexpr NodeHessian default_node_hessian(int hessian_inputs) {
+    return hessian_inputs >= 12 ? NodeHessian::forward_over_reverse : NodeHessian::symmetric_dual;
+  }
   /// The compile-time widths the node blocks can be evaluated with: every width from
   /// ceil(W / 2) to W for W <= 8, the even ones and W above (the first-order loops run on
   /// pairs of doubles, so an odd width costs about as much as the next even one); a colouring
@@ -355,13 +387,7 @@ class TranscribedNlp {
     std::array<double, nout> mu;
     NodeVars<H> vars;
     for (int ci = 0; ci < collocation_count(); ++ci) {
-      // Multipliers of this node's outputs in the unscaled Lagrangian.
-      for (int o = 0; o < nout; ++o) mu[o] = 0;
-      for (Index k = node_defect_offset_[ci]; k < node_defect_offset_[ci + 1]; ++k) {
-        const auto [e, b] = node_defects_[k];
-        for (int c = 0; c < nx; ++c) mu[c] += b * lambda[e * nx + c] / row_scale_[e * nx + c];
-      }
-      for (int j = 0; j < nc; ++j) mu[nx + j] = lambda[path_row(ci, j)] / row_scale_[path_row(ci, j)];
+      node_multipliers(ci, lambda, mu);
       load_node_vars(x, ci, vars, [this](double v, int a) {
         return hess_slot_[a] >= 0 ? H(v, hess_slot_[a]) : H(v);
       });
@@ -373,6 +399,64 @@ class TranscribedNlp {
         if (sigma_u != 0) add_scaled(phi, sigma_u * weights_[ci], node_cost_loaded<H>(tau_[ci], vars));
       }
       hess_nodes_.assign(ci, phi.hess.data(), nullptr, values);
+    }
+  }
+
+  /// Multipliers of node ci's outputs in the unscaled Lagrangian.
+  void node_multipliers(int ci, std::span<const double> lambda, std::array<double, nout>& mu) const {
+    for (int o = 0; o < nout; ++o) mu[o] = 0;
+    for (Index k = node_defect_offset_[ci]; k < node_defect_offset_[ci + 1]; ++k) {
+      const auto [e, b] = node_defects_[k];
+      for (int c = 0; c < nx; ++c) mu[c] += b * lambda[e * nx + c] / row_scale_[e * nx + c];
+    }
+    for (int j = 0; j < nc; ++j) mu[nx + j] = lambda[path_row(ci, j)] / row_scale_[path_row(ci, j)];
+  }
+
+  /// Node Lagrangian Hessian blocks by forward-over-reverse (ad/tape.hpp): the node Lagrangian
+  /// is recorded with Taped<Q> (an input with a slot carries the tangent e_k of its star colour
+  /// k, the others are constants), one reverse sweep gives its gradient with the tangents
+  /// (H S)(slot, k), and the scatter map reads each entry where the star colouring puts it.
+  /// The tape is per thread (evaluations stay const and thread-safe) and keeps its capacity
+  /// between nodes and calls.
+  template <int Q>
+  void hessian_nodes_taped(const double* x, double sigma_u, std::span<const double> lambda,
+                           double* values) const {
+    using R = ad::Taped<Q>;
+    thread_local ad::Tape<Q> tape;
+    std::array<R, nout> out;
+    std::array<double, nout> mu;
+    std::array<double, W * Q> local{};
+    std::array<typename ad::Tape<Q>::Seed, nout + 1> seed;
+    NodeVars<R> vars;
+    for (int ci = 0; ci < collocation_count(); ++ci) {
+      node_multipliers(ci, lambda, mu);
+      tape.start(W);
+      load_node_vars(x, ci, vars, [this](double v, int a) {
+        return hess_slot_[a] >= 0
+                   ? tape.input(ad::Dual<double, Q>(v, hess_star_colour_[a]), hess_slot_[a])
+                   : R(v);
+      });
+      node_constraints_loaded<R>(tau_[ci], out.data(), vars);
+      // The node Lagrangian as adjoint seeds (its sum is not recorded).
+      int seeds = 0;
+      for (int o = 0; o < nout; ++o)
+        if (mu[o] != 0 && out[o].id >= 0) seed[seeds++] = {out[o].id, mu[o] * out[o].scale};
+      if constexpr (has_running_cost) {
+        if (sigma_u != 0) {
+          const R cost = node_cost_loaded<R>(tau_[ci], vars);
+          if (cost.id >= 0) seed[seeds++] = {cost.id, sigma_u * weights_[ci] * cost.scale};
+        }
+      }
+      if (seeds > 0) {
+        tape.reverse(std::span<const typename ad::Tape<Q>::Seed>(seed.data(), seeds));
+        for (int a = 0; a < hess_inputs_; ++a) {
+          const auto& row = tape.adjoint(a).v;
+          for (int c = 0; c < Q; ++c) local[a * Q + c] = row[c];
+        }
+      } else {
+        local.fill(0.0);
+      }
+      hess_nodes_.assign(ci, local.data(), nullptr, values);
     }
   }
 
@@ -989,20 +1073,34 @@ class TranscribedNlp {
       hess_slot_[a] = (nonlinear && used[a]) ? hess_inputs_++ : -1;
     }
     hess_width_ = node_width_for(hess_inputs_);
-    for (int ci = 0; ci < collocation_count(); ++ci) {
-      const auto& g = node_globals_[ci];
-      hess_nodes_.begin_term();
+    node_hessian_ = default_node_hessian(hess_inputs_);
+    hess_local_ = hess_local;
+    // Star colouring of the slots' pattern: the tangents of the forward-over-reverse pass.
+    {
+      std::vector<std::vector<int>> adjacency(static_cast<std::size_t>(hess_inputs_));
+      for (int a = 0; a < W; ++a)
+        for (int b = 0; b < W; ++b)
+          if (a != b && hess_slot_[a] >= 0 && hess_slot_[b] >= 0 && hess_local[a][b])
+            adjacency[static_cast<std::size_t>(hess_slot_[a])].push_back(hess_slot_[b]);
+      const sparse::StarColouring star = sparse::colour_star(adjacency);
+      hess_colours_ = star.colours;
+      hess_taped_width_ = node_width_for(hess_colours_);
+      for (int a = 0; a < W; ++a) hess_star_colour_[a] = -1;
+      for (int a = 0; a < W; ++a)
+        if (hess_slot_[a] >= 0)
+          hess_star_colour_[a] = star.colour[static_cast<std::size_t>(hess_slot_[a])];
+      hess_star_source_.assign(static_cast<std::size_t>(W * W), -1);
       for (int a = 0; a < W; ++a)
         for (int b = 0; b <= a; ++b)
-          if (hess_local[a][b] && g[a] >= 0 && g[b] >= 0) {
-            // Slots keep the order of the inputs, so slot(a) >= slot(b) for a >= b.
-            const int sa = hess_slot_[a], sb = hess_slot_[b];
-            hess_nodes_.add(sa * (sa + 1) / 2 + sb,
-                            hessian_.find(std::max(g[a], g[b]), std::min(g[a], g[b])),
-                            var_scale_[g[a]] * var_scale_[g[b]]);
+          if (hess_local[a][b] && hess_slot_[a] >= 0 && hess_slot_[b] >= 0) {
+            const auto [row, colour] =
+                sparse::star_source(adjacency, star, hess_slot_[a], hess_slot_[b]);
+            TIDE_CHECK(row >= 0, Error,
+                       "TranscribedNlp: internal error: the star colouring of the node Hessian "
+                       "cannot recover entry (" << a << ", " << b << ")");
+            hess_star_source_[static_cast<std::size_t>(a * W + b)] = row * hess_taped_width_ + colour;
           }
     }
-    hess_nodes_.finish();
     hess_boundary_.begin_term();
     for (int a = 0; a < Wb; ++a)
       for (int b = 0; b <= a; ++b) {
@@ -1012,14 +1110,36 @@ class TranscribedNlp {
                              var_scale_[ga] * var_scale_[gb]);
       }
     hess_boundary_.finish();
-    {
-      std::vector<unsigned char> written(static_cast<std::size_t>(hessian_.nonzeros()), 0);
-      hess_nodes_.split_first_writes(written);
-      if constexpr (nb > 0 || has_terminal_cost) hess_boundary_.split_first_writes(written);
-      hess_unwritten_.clear();
-      for (Index k = 0; k < hessian_.nonzeros(); ++k)
-        if (!written[static_cast<std::size_t>(k)]) hess_unwritten_.push_back(k);
+    build_node_hessian_map();
+  }
+
+  /// The scatter map of the node Hessian blocks for the current node_hessian_: SymDual2 blocks
+  /// are packed triangles over the slots, Taped blocks are H S (row slot * width + colour), read
+  /// where the star colouring puts each entry. Then the first writes of both Hessian maps.
+  void build_node_hessian_map() {
+    hess_nodes_ = sparse::ScatterMap{};
+    const bool taped = node_hessian_ == NodeHessian::forward_over_reverse;
+    for (int ci = 0; ci < collocation_count(); ++ci) {
+      const auto& g = node_globals_[ci];
+      hess_nodes_.begin_term();
+      for (int a = 0; a < W; ++a)
+        for (int b = 0; b <= a; ++b)
+          if (hess_local_[a][b] && g[a] >= 0 && g[b] >= 0) {
+            // Slots keep the order of the inputs, so slot(a) >= slot(b) for a >= b.
+            const int sa = hess_slot_[a], sb = hess_slot_[b];
+            const int source = taped ? hess_star_source_[static_cast<std::size_t>(a * W + b)]
+                                     : sa * (sa + 1) / 2 + sb;
+            hess_nodes_.add(source, hessian_.find(std::max(g[a], g[b]), std::min(g[a], g[b])),
+                            var_scale_[g[a]] * var_scale_[g[b]]);
+          }
     }
+    hess_nodes_.finish();
+    std::vector<unsigned char> written(static_cast<std::size_t>(hessian_.nonzeros()), 0);
+    hess_nodes_.split_first_writes(written);
+    if constexpr (nb > 0 || has_terminal_cost) hess_boundary_.split_first_writes(written);
+    hess_unwritten_.clear();
+    for (Index k = 0; k < hessian_.nonzeros(); ++k)
+      if (!written[static_cast<std::size_t>(k)]) hess_unwritten_.push_back(k);
   }
 
   P problem_;
@@ -1045,6 +1165,11 @@ class TranscribedNlp {
   std::array<int, W> jac_colour_{};  // colour of each node input, -1: not differentiated
   std::array<int, W> hess_slot_{};   // SymDual2 slot of each node input, -1: a constant
   int jac_colours_ = 0, jac_width_ = W, hess_inputs_ = 0, hess_width_ = W;
+  NodeHessian node_hessian_ = NodeHessian::symmetric_dual;
+  std::array<std::bitset<W>, W> hess_local_{};  // structural pattern of the node Lagrangian
+  std::array<int, W> hess_star_colour_{};       // star colour of each node input, -1: constant
+  int hess_colours_ = 0, hess_taped_width_ = W;
+  std::vector<int> hess_star_source_;  // (a * W + b) -> index in the Taped block H S
 
   sparse::Pattern jacobian_, hessian_;
   std::vector<double> jacobian_constant_;

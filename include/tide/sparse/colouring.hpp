@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "tide/core/error.hpp"
@@ -86,6 +87,96 @@ inline bool is_valid_colouring(const std::vector<std::vector<int>>& rows,
     }
   }
   return true;
+}
+
+}  // namespace tide::sparse
+
+namespace tide::sparse {
+
+/// A star colouring of a symmetric pattern and how to read its entries from H S, where
+/// S(i, k) = 1 when colour(i) == k (one Hessian-times-vector product per colour).
+struct StarColouring {
+  std::vector<int> colour;  ///< colour of each vertex (every vertex gets one)
+  int colours = 0;          ///< number of colours used
+};
+
+/// Greedy star colouring (Gebremedhin, Manne and Pothen 2005, "What color is your Jacobian?",
+/// sec. 4.2) of the graph of a symmetric pattern: `adjacency[i]` lists the j != i with
+/// H(i, j) != 0. Adjacent vertices get different colours and every path on four vertices uses
+/// at least three colours, so each H(i, j) is read directly from H S (star_source). Vertices
+/// without neighbours get colour 0. For node blocks (a few dozen vertices): every candidate is
+/// checked against all paths through the vertex. Tries the natural and the largest-degree-first
+/// order and keeps the one with fewer colours (the natural order on a tie).
+/// @throws SizeError when a neighbour index is outside [0, n) or a vertex is its own neighbour.
+inline StarColouring colour_star(const std::vector<std::vector<int>>& adjacency) {
+  const int n = static_cast<int>(adjacency.size());
+  for (int i = 0; i < n; ++i)
+    for (int j : adjacency[static_cast<std::size_t>(i)])
+      TIDE_CHECK(j >= 0 && j < n && j != i, SizeError,
+                 "colour_star: vertex " << i << " has neighbour " << j
+                                        << "; expected 0 <= neighbour < " << n << " and != " << i);
+  const auto nb = [&](int i) -> const std::vector<int>& {
+    return adjacency[static_cast<std::size_t>(i)];
+  };
+  auto greedy = [&](const std::vector<int>& order) {
+    StarColouring out;
+    out.colour.assign(static_cast<std::size_t>(n), -1);
+    const auto c = [&](int i) { return out.colour[static_cast<std::size_t>(i)]; };
+    // Colour k is allowed for v when no neighbour has it and no path on four coloured vertices
+    // through v alternates two colours: v-a-b-d (c(b) == k, c(d) == c(a)) or a-v-b-d
+    // (c(a) == c(b), c(d) == k), d distinct from the others.
+    auto allowed = [&](int v, int k) {
+      for (int a : nb(v))
+        if (c(a) == k) return false;
+      for (int a : nb(v)) {
+        if (c(a) < 0) continue;
+        for (int b : nb(a)) {
+          if (b == v || c(b) != k) continue;
+          for (int d : nb(b))
+            if (d != a && d != v && c(d) == c(a)) return false;
+        }
+        for (int b : nb(v)) {
+          if (b == a || c(b) != c(a)) continue;
+          for (int d : nb(b))
+            if (d != a && d != v && c(d) == k) return false;
+        }
+      }
+      return true;
+    };
+    for (int v : order) {
+      int k = 0;
+      while (!allowed(v, k)) ++k;
+      out.colour[static_cast<std::size_t>(v)] = k;
+      out.colours = std::max(out.colours, k + 1);
+    }
+    return out;
+  };
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  StarColouring best = greedy(order);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return nb(a).size() > nb(b).size(); });
+  StarColouring other = greedy(order);
+  if (other.colours < best.colours) best = std::move(other);
+  return best;
+}
+
+/// Where H(i, j) is in H S for a star colouring: {row, colour} with H(i, j) = (H S)(row, colour).
+/// The diagonal is (i, colour(i)); an off-diagonal entry is (i, colour(j)) when j is the only
+/// neighbour of i with that colour, else (j, colour(i)). Returns {-1, -1} when neither holds
+/// (the colouring is not a star colouring of this pattern).
+inline std::pair<int, int> star_source(const std::vector<std::vector<int>>& adjacency,
+                                       const StarColouring& colouring, int i, int j) {
+  const auto c = [&](int v) { return colouring.colour[static_cast<std::size_t>(v)]; };
+  if (i == j) return {i, c(i)};
+  auto only = [&](int row, int col) {
+    for (int w : adjacency[static_cast<std::size_t>(row)])
+      if (w != col && c(w) == c(col)) return false;
+    return true;
+  };
+  if (only(i, j)) return {i, c(j)};
+  if (only(j, i)) return {j, c(i)};
+  return {-1, -1};
 }
 
 }  // namespace tide::sparse
