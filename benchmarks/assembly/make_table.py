@@ -111,17 +111,38 @@ def main():
     w("### tide: compression of the node blocks (chosen at setup)")
     w("")
     w("| problem | method | node width W | Jacobian colours -> Dual width | "
-      "Hessian inputs -> SymDual2 width |")
-    w("|---|---|---:|---:|---:|")
+      "Hessian inputs -> SymDual2 width | Hessian star colours -> Taped width | node Hessian chosen |")
+    w("|---|---|---:|---:|---:|---:|---|")
     for p in problems:
         for m in METHODS:
             n = next((n for n in sizes if c(p, m, "tide", "jac", n, "jac_colours") is not None), None)
             if n is None:
                 continue
-            w("| %s | %s | %d | %d -> %d | %d -> %d |" % (
+            colours = c(p, m, "tide", "hess", n, "hess_colours")
+            taped = c(p, m, "tide", "hess", n, "hess_taped")
+            w("| %s | %s | %d | %d -> %d | %d -> %d | %s | %s |" % (
                 p, m, c(p, m, "tide", "jac", n, "node_width"),
                 c(p, m, "tide", "jac", n, "jac_colours"), c(p, m, "tide", "jac", n, "jac_seed_width"),
-                c(p, m, "tide", "hess", n, "hess_inputs"), c(p, m, "tide", "hess", n, "hess_seed_width")))
+                c(p, m, "tide", "hess", n, "hess_inputs"), c(p, m, "tide", "hess", n, "hess_seed_width"),
+                "-" if colours is None else "%d -> %d" % (colours, c(p, m, "tide", "hess", n, "hess_taped_width")),
+                "-" if taped is None else ("forward-over-reverse (Taped)" if taped else "SymDual2")))
+    w("")
+
+    # ---- the two node Hessian methods -------------------------------------------------------
+    w("### tide: the two node Hessian methods in the same run (time per call; ratio Taped / SymDual2)")
+    w("")
+    w("| problem | method | nodes | SymDual2 | forward-over-reverse (Taped) | Taped / SymDual2 | chosen |")
+    w("|---|---|---:|---:|---:|---:|---|")
+    for p in problems:
+        for m in METHODS:
+            for n in sizes:
+                a, b = t(p, m, "tide_symdual2", "hess", n), t(p, m, "tide_taped", "hess", n)
+                if a is None or b is None:
+                    continue
+                taped = c(p, m, "tide", "hess", n, "hess_taped")
+                w("| %s | %s | %d | %s | %s | %s | %s |" % (
+                    p, m, int(c(p, m, "tide", "g", n, "nodes") or n), fmt_time(a), fmt_time(b),
+                    fmt(b / a, 2), "-" if taped is None else ("Taped" if taped else "SymDual2")))
     w("")
 
     # ---- baselines -------------------------------------------------------------------------

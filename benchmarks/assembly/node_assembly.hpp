@@ -158,7 +158,7 @@ class NodeAssembly {
   /// the node blocks, in node order, each entry written once as constant + first contribution
   /// (ScatterMap::assign, as tide does).
   void jacobian_begin(std::span<double> values) const {
-    for (tide::Index k : jac_constant_only_) values[k] = jacobian_constant_[k];
+    for (const auto& [k, c] : jac_constant_only_) values[k] = c;  // as tide
   }
   /// Scatters node ci's dense block local[o * W + a] = d out_o / d z_a (call for every node,
   /// in order, after jacobian_begin).
@@ -257,10 +257,11 @@ class NodeAssembly {
     hess_nodes_.finish();
     std::vector<unsigned char> jw(static_cast<std::size_t>(J.nonzeros()), 0),
         hw(static_cast<std::size_t>(H.nonzeros()), 0);
-    jac_nodes_.split_first_writes(jw);
+    jac_nodes_.split_first_writes(jw, jacobian_constant_.data());  // as tide: base read only where nonzero
     hess_nodes_.split_first_writes(hw);
     for (tide::Index k = 0; k < J.nonzeros(); ++k)
-      if (!jw[static_cast<std::size_t>(k)]) jac_constant_only_.push_back(k);
+      if (!jw[static_cast<std::size_t>(k)])
+        jac_constant_only_.emplace_back(k, jacobian_constant_[static_cast<std::size_t>(k)]);
     for (tide::Index k = 0; k < H.nonzeros(); ++k)
       if (!hw[static_cast<std::size_t>(k)]) hess_unwritten_.push_back(k);
   }
@@ -276,7 +277,8 @@ class NodeAssembly {
   std::vector<std::pair<int, int>> hess_pairs_;
   std::bitset<W> hess_inputs_;
   std::vector<double> jacobian_constant_;
-  std::vector<tide::Index> jac_constant_only_, hess_unwritten_;
+  std::vector<std::pair<tide::Index, double>> jac_constant_only_;
+  std::vector<tide::Index> hess_unwritten_;
   tide::sparse::ScatterMap jac_nodes_, hess_nodes_;
 };
 

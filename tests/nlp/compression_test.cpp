@@ -11,6 +11,7 @@
 /// and into a buffer of zeros must agree bit for bit (every entry is written).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -51,10 +52,29 @@ void check_compression(const P& problem, Method method, const Mesh& mesh) {
   std::vector<double> h0(static_cast<std::size_t>(nlp.hessian_nonzeros()), 0.0), h1(h0.size(), nan);
   nlp.jacobian_values(x, j0);
   nlp.jacobian_values(x, j1);
-  nlp.hessian_values(x, 0.7, lambda, h0);
-  nlp.hessian_values(x, 0.7, lambda, h1);
   for (std::size_t k = 0; k < j0.size(); ++k) EXPECT_EQ(j0[k], j1[k]) << "Jacobian entry " << k;
-  for (std::size_t k = 0; k < h0.size(); ++k) EXPECT_EQ(h0[k], h1[k]) << "Hessian entry " << k;
+  // Both node Hessian methods write every entry; they agree to rounding.
+  EXPECT_GE(nlp.hessian_taped_width(), nlp.hessian_colours());
+  EXPECT_LE(nlp.hessian_colours(), std::max(nlp.hessian_inputs(), 1));
+  std::vector<double> reference;
+  for (const auto node_hessian :
+       {tide::nlp::NodeHessian::symmetric_dual, tide::nlp::NodeHessian::forward_over_reverse}) {
+    nlp.set_node_hessian(node_hessian);
+    EXPECT_EQ(nlp.node_hessian(), node_hessian);
+    std::fill(h0.begin(), h0.end(), 0.0);
+    std::fill(h1.begin(), h1.end(), nan);
+    nlp.hessian_values(x, 0.7, lambda, h0);
+    nlp.hessian_values(x, 0.7, lambda, h1);
+    for (std::size_t k = 0; k < h0.size(); ++k) EXPECT_EQ(h0[k], h1[k]) << "Hessian entry " << k;
+    if (reference.empty()) {
+      reference = h0;
+    } else {
+      double scale = 1;
+      for (double v : reference) scale = std::max(scale, std::abs(v));
+      for (std::size_t k = 0; k < h0.size(); ++k)
+        EXPECT_NEAR(h0[k], reference[k], 1e-12 * scale) << "Hessian entry " << k;
+    }
+  }
 }
 
 template <class P>

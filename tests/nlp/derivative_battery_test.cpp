@@ -1,11 +1,13 @@
 // The factory battery over transcription x problem: structure identical at
 // random points, Jacobian equal to central finite differences, Hessian of the
 // Lagrangian symmetric and equal to finite differences of the Lagrangian's
-// gradient, and no finite-difference nonzero outside the structures.
+// gradient (with both node Hessian methods), and no finite-difference nonzero
+// outside the structures.
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "benchmarks/assembly/problems.hpp"
 #include "examples/classic/problems.hpp"
 #include "support/test_problems.hpp"
 #include "tide/nlp/derivative_check.hpp"
@@ -43,25 +45,31 @@ void run_battery(const P& problem, Method method, const Mesh& mesh) {
   for (tide::Index k = 0; k < nlp.hessian_nonzeros(); ++k)
     EXPECT_GE(nlp.hessian_pattern().rows()[k], nlp.hessian_pattern().cols()[k]);
 
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (int trial = 0; trial < 3; ++trial) {
-    tide::VectorXd x(nlp.variables());
-    nlp.initial_point(std::span<double>(x.data(), static_cast<std::size_t>(x.size())));
-    for (auto& v : x) v += 0.3 * unit(rng);
-    // Keep free times ordered and away from zero duration.
-    if (nlp.layout().t0() >= 0) x[nlp.layout().t0()] = -0.1 * (trial + 1) / nlp.variable_scale(nlp.layout().t0());
-    if (nlp.layout().tf() >= 0) x[nlp.layout().tf()] = (1.5 + 0.2 * trial) / nlp.variable_scale(nlp.layout().tf());
-    tide::VectorXd lambda(nlp.constraints());
-    for (auto& v : lambda) v = unit(rng);
-    const double sigma = 0.5 + trial;
-    const auto report = tide::nlp::check_derivatives(nlp, x, sigma, lambda);
-    EXPECT_LT(report.gradient_max_error, kJacobianTolerance);
-    EXPECT_LT(report.jacobian_max_error, kJacobianTolerance);
-    EXPECT_LT(report.hessian_max_error, kHessianTolerance);
-    EXPECT_LT(report.hessian_asymmetry, kHessianTolerance);
-    EXPECT_EQ(report.jacobian_outside_structure, 0);
-    EXPECT_EQ(report.hessian_outside_structure, 0);
+  // Both node Hessian methods (SymDual2 and forward-over-reverse) against the same oracle.
+  for (const auto node_hessian :
+       {tide::nlp::NodeHessian::symmetric_dual, tide::nlp::NodeHessian::forward_over_reverse}) {
+    SCOPED_TRACE(node_hessian == tide::nlp::NodeHessian::symmetric_dual ? "SymDual2" : "Taped");
+    nlp.set_node_hessian(node_hessian);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (int trial = 0; trial < 3; ++trial) {
+      tide::VectorXd x(nlp.variables());
+      nlp.initial_point(std::span<double>(x.data(), static_cast<std::size_t>(x.size())));
+      for (auto& v : x) v += 0.3 * unit(rng);
+      // Keep free times ordered and away from zero duration.
+      if (nlp.layout().t0() >= 0) x[nlp.layout().t0()] = -0.1 * (trial + 1) / nlp.variable_scale(nlp.layout().t0());
+      if (nlp.layout().tf() >= 0) x[nlp.layout().tf()] = (1.5 + 0.2 * trial) / nlp.variable_scale(nlp.layout().tf());
+      tide::VectorXd lambda(nlp.constraints());
+      for (auto& v : lambda) v = unit(rng);
+      const double sigma = 0.5 + trial;
+      const auto report = tide::nlp::check_derivatives(nlp, x, sigma, lambda);
+      EXPECT_LT(report.gradient_max_error, kJacobianTolerance);
+      EXPECT_LT(report.jacobian_max_error, kJacobianTolerance);
+      EXPECT_LT(report.hessian_max_error, kHessianTolerance);
+      EXPECT_LT(report.hessian_asymmetry, kHessianTolerance);
+      EXPECT_EQ(report.jacobian_outside_structure, 0);
+      EXPECT_EQ(report.hessian_outside_structure, 0);
+    }
   }
 }
 
@@ -73,6 +81,15 @@ void run_all_methods(const P& problem) {
 }
 
 TEST(DerivativeBattery, Brachistochrone) { run_all_methods(classic::Brachistochrone{}); }
+// The benchmarks' wide problem: 13 Hessian inputs, so the setup chooses forward-over-reverse.
+TEST(DerivativeBattery, QuadrotorChoosesForwardOverReverse) {
+  const bench::Quadrotor q;
+  tide::nlp::TranscribedNlp<bench::Quadrotor> nlp(q, Method::Radau, Mesh::uniform(2), q.guess());
+  EXPECT_EQ(nlp.hessian_inputs(), 13);
+  EXPECT_EQ(nlp.node_hessian(), tide::nlp::NodeHessian::forward_over_reverse);
+  EXPECT_LT(nlp.hessian_colours(), nlp.hessian_inputs());  // the star colouring compresses
+  run_all_methods(q);
+}
 TEST(DerivativeBattery, BrysonDenham) { run_all_methods(classic::BrysonDenham{}); }
 TEST(DerivativeBattery, MinimumTimeDoubleIntegrator) {
   run_all_methods(classic::MinimumTimeDoubleIntegrator{});

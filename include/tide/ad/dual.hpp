@@ -87,6 +87,20 @@ template <int N>
                                          d * *reinterpret_cast<const Chunk4*>(z + i);
   for (; i < N; ++i) y[i] += c * x[i] + d * z[i];
 }
+/// y[0, N) = e_i, in the chunks of copy_doubles (a zero fill and then a single 1 would leave a
+/// scalar store inside a vector a later load reads whole).
+template <int N>
+[[gnu::always_inline]] inline void unit_doubles(double* y, int i) noexcept {
+  typedef double Chunk4 __attribute__((vector_size(32), aligned(8)));
+  typedef double Chunk2 __attribute__((vector_size(16), aligned(8)));
+  int j = 0;
+  for (; j + 4 <= N; j += 4)
+    *reinterpret_cast<Chunk4*>(y + j) =
+        Chunk4{double(j == i), double(j + 1 == i), double(j + 2 == i), double(j + 3 == i)};
+  for (; j + 2 <= N; j += 2)
+    *reinterpret_cast<Chunk2*>(y + j) = Chunk2{double(j == i), double(j + 1 == i)};
+  for (; j < N; ++j) y[j] = double(j == i);
+}
 /// y[0, N) = 0, in the chunks of copy_doubles.
 template <int N>
 [[gnu::always_inline]] inline void zero_doubles(double* y) noexcept {
@@ -112,6 +126,9 @@ struct Dual {
 
   using value_type = T;
   static constexpr int width = N;
+  /// Wide duals of doubles (N >= 8) are copied and seeded in whole 32-byte chunks (see the copy
+  /// constructor); narrow ones stay trivially copyable.
+  static constexpr bool vector_copy = std::is_same_v<T, double> && N >= 8;
 
   T a;                 ///< value
   std::array<T, N> v;  ///< derivatives, v[i] = d/dz_i
@@ -131,20 +148,27 @@ struct Dual {
 
   /// Variable i: value `value`, derivatives e_i (the i-th unit vector).
   /// @throws tide::BoundsError when i is not in [0, N).
-  constexpr Dual(const T& value, int i) : a(value), v() {
+  constexpr Dual(const T& value, int i) : a(value) {
     if (i < 0 || i >= N) [[unlikely]] {
       detail::throw_bad_variable_index(i, N);
     }
-    v[static_cast<std::size_t>(i)] = T(1);
+    // Whole chunks rather than zeros and then a single 1 (detail::unit_doubles): a later
+    // vector load of this dual is forwarded from the stores.
+    if constexpr (vector_copy) {
+      if (!std::is_constant_evaluated()) {
+        detail::unit_doubles<N>(v.data(), i);
+        return;
+      }
+    }
+    for (int j = 0; j < N; ++j) v[j] = j == i ? T(1) : T(0);
   }
 
   /// Internal: value set, derivatives left for the caller to write (all of them).
   constexpr Dual(const T& value, detail::NoInitTag) : a(value) {}
 
   // Wide duals of doubles are copied with the loops' vector width (detail::copy_doubles; see
-  // docs/math/duals.md, "copies"); narrow ones stay trivially copyable, which lets the
+  // docs/math/duals.md, "Copies and seeds of wide duals"); narrow ones stay trivially copyable, which lets the
   // compiler keep them in registers.
-  static constexpr bool vector_copy = std::is_same_v<T, double> && N >= 8;
   constexpr Dual(const Dual&)
     requires(!vector_copy)
   = default;

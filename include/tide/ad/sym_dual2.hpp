@@ -66,15 +66,44 @@ struct SymDual2 {
 
   /// Input i: value `value`, gradient e_i, zero Hessian.
   /// @throws tide::BoundsError when i is not in [0, N).
-  constexpr SymDual2(double value, int i) : val(value), grad(), hess() {
+  constexpr SymDual2(double value, int i) : val(value), hess() {
     if (i < 0 || i >= N) [[unlikely]] {
       detail::throw_bad_variable_index(i, N);
     }
-    grad[static_cast<std::size_t>(i)] = 1.0;
+    if (N >= 8 && !std::is_constant_evaluated()) {
+      detail::unit_doubles<N>(grad.data(), i);  // whole chunks (see Dual(value, i))
+    } else {
+      for (int j = 0; j < N; ++j) grad[static_cast<std::size_t>(j)] = j == i ? 1.0 : 0.0;
+    }
   }
 
   /// Internal: value set, gradient and Hessian left for the caller to write (all of them).
   constexpr SymDual2(double value, detail::NoInitTag) : val(value) {}
+
+  // From N = 8 on, copies move the gradient and the triangle in the 32-byte chunks the
+  // arithmetic loads them with (detail::copy_doubles, docs/math/duals.md "Copies and seeds of wide
+  // duals"); narrower ones stay trivially copyable.
+  static constexpr bool vector_copy = N >= 8;
+  SymDual2(const SymDual2&)
+    requires(!vector_copy)
+  = default;
+  SymDual2& operator=(const SymDual2&)
+    requires(!vector_copy)
+  = default;
+  SymDual2(const SymDual2& o)
+    requires(vector_copy)
+      : val(o.val) {
+    detail::copy_doubles<N>(grad.data(), o.grad.data());
+    detail::copy_doubles<packed>(hess.data(), o.hess.data());
+  }
+  SymDual2& operator=(const SymDual2& o)
+    requires(vector_copy)
+  {
+    val = o.val;
+    detail::copy_doubles<N>(grad.data(), o.grad.data());
+    detail::copy_doubles<packed>(hess.data(), o.hess.data());
+    return *this;
+  }
 
   /// d2/dz_i dz_j for any i, j in [0, N).
   constexpr double hessian(int i, int j) const noexcept {

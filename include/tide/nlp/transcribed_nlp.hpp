@@ -187,7 +187,7 @@ class TranscribedNlp {
     const double* x = unscale(xs);
     // Entries no block writes get their constant; every other entry is written once, as
     // constant + first contribution, by the scatter maps (ScatterMap::assign).
-    for (Index k : jac_constant_only_) values[k] = jacobian_constant_[k];
+    for (const auto& [k, c] : jac_constant_only_) values[k] = c;
     with_node_width(jac_width_, [&](auto width) {
       jacobian_nodes<decltype(width)::value>(x, values.data());
     });
@@ -216,7 +216,7 @@ class TranscribedNlp {
     for (Index k : hess_unwritten_) values[k] = 0;
     const double sigma_u = sigma / scales_.objective;
     if (node_hessian_ == NodeHessian::forward_over_reverse) {
-      with_node_width(hess_taped_width_, [&](auto width) {
+      with_taped_width(hess_taped_width_, [&](auto width) {
         hessian_nodes_taped<decltype(width)::value>(x, sigma_u, lambda, values.data());
       });
     } else {
@@ -303,6 +303,22 @@ class TranscribedNlp {
       if (w[i] >= needed) return w[i];
     return W;
   }
+  /// The compile-time widths of the Taped<P> of forward-over-reverse: the multiples of 4 below
+  /// W (whole 32-byte vectors for the tangents), and W.
+  static constexpr auto taped_widths() {
+    std::array<int, W> w{};
+    int n = 0;
+    for (int k = 4; k < W; k += 4) w[n++] = k;
+    w[n++] = W;
+    return std::pair{w, n};
+  }
+  /// The width taped_widths() rounds a star colour count up to.
+  static constexpr int taped_width_for(int colours) {
+    const auto [w, n] = taped_widths();
+    for (int i = 0; i < n; ++i)
+      if (w[i] >= colours) return w[i];
+    return W;
+  }
   /// Point index of collocation node ci.
   int collocation_point(int ci) const { return colloc_[ci]; }
   Index path_row(int ci, int j) const { return path_base_ + ci * nc + j; }
@@ -344,6 +360,16 @@ class TranscribedNlp {
       constexpr int w = widths.first[I];
       if (w == width || I + 1 == widths.second) f(std::integral_constant<int, w>{});
       else with_node_width<I + 1>(width, std::forward<F>(f));
+    }
+  }
+  /// The same for the widths of taped_widths().
+  template <int I = 0, class F>
+  static void with_taped_width(int width, F&& f) {
+    constexpr auto widths = taped_widths();
+    if constexpr (I < widths.second) {
+      constexpr int w = widths.first[I];
+      if (w == width || I + 1 == widths.second) f(std::integral_constant<int, w>{});
+      else with_taped_width<I + 1>(width, std::forward<F>(f));
     }
   }
 
@@ -1019,11 +1045,12 @@ class TranscribedNlp {
     jac_boundary_.finish();
     {
       std::vector<unsigned char> written(static_cast<std::size_t>(jacobian_.nonzeros()), 0);
-      jac_nodes_.split_first_writes(written);
-      if constexpr (nb > 0) jac_boundary_.split_first_writes(written);
+      jac_nodes_.split_first_writes(written, jacobian_constant_.data());
+      if constexpr (nb > 0) jac_boundary_.split_first_writes(written, jacobian_constant_.data());
       jac_constant_only_.clear();
       for (Index k = 0; k < jacobian_.nonzeros(); ++k)
-        if (!written[static_cast<std::size_t>(k)]) jac_constant_only_.push_back(k);
+        if (!written[static_cast<std::size_t>(k)])
+          jac_constant_only_.emplace_back(k, jacobian_constant_[static_cast<std::size_t>(k)]);
     }
 
     // Gradient of the objective (dense vector; entries scaled by s_z / s_f).
@@ -1084,7 +1111,7 @@ class TranscribedNlp {
             adjacency[static_cast<std::size_t>(hess_slot_[a])].push_back(hess_slot_[b]);
       const sparse::StarColouring star = sparse::colour_star(adjacency);
       hess_colours_ = star.colours;
-      hess_taped_width_ = node_width_for(hess_colours_);
+      hess_taped_width_ = taped_width_for(hess_colours_);
       for (int a = 0; a < W; ++a) hess_star_colour_[a] = -1;
       for (int a = 0; a < W; ++a)
         if (hess_slot_[a] >= 0)
@@ -1173,7 +1200,8 @@ class TranscribedNlp {
 
   sparse::Pattern jacobian_, hessian_;
   std::vector<double> jacobian_constant_;
-  std::vector<Index> jac_constant_only_;  // Jacobian entries no block writes
+  // Jacobian entries no block writes, with their constant (one stream, no gather).
+  std::vector<std::pair<Index, double>> jac_constant_only_;
   std::vector<Index> hess_unwritten_;     // Hessian entries no block writes (kept at 0)
   sparse::ScatterMap jac_nodes_, jac_boundary_, grad_nodes_, grad_boundary_, hess_nodes_,
       hess_boundary_;
