@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "support/compose_models.hpp"
+#include "support/second_order_inputs.hpp"
 #include "support/finite_difference.hpp"
 #include "support/matchers.hpp"
 
@@ -36,17 +37,9 @@ using S3 = SymDual2<3>;
 using D3 = Dual<double, 3>;
 using N3 = Dual2<3>;
 
-const std::array<double, 3> kZ0{0.11, -0.23, 0.31};
-
-// Two inner quantities of 3 inputs, with nonzero gradients and Hessians, with value near c.
-template <class T>
-T inner_u(const std::array<T, 3>& z, double c) {
-  return c + 0.3 * z[0] - 0.2 * z[1] * z[2] + 0.1 * z[2] * z[2] - 0.03;
-}
-template <class T>
-T inner_v(const std::array<T, 3>& z, double c) {
-  return c - 0.25 * z[1] + 0.15 * z[0] * z[2] + 0.05 * z[0] * z[0] + 0.06;
-}
+const std::array<double, 3> kZ0 = tide::test::kSecondOrderZ0;
+using tide::test::inner_u;
+using tide::test::inner_v;
 
 template <class T>
 std::array<T, 3> seeds() {

@@ -16,6 +16,8 @@
 #include <span>
 #include <string>
 
+#include "support/second_order_inputs.hpp"
+
 namespace {
 
 using tide::ad::SymDual2;
@@ -25,16 +27,9 @@ using tide::ad::Taped;
 // Both routes compute the same derivatives in a different order: a few roundings of O(1).
 constexpr double kRoundoff = 1e-12;
 
-const std::array<double, 3> kZ0{0.11, -0.23, 0.31};
-
-template <class T>
-T inner_u(const std::array<T, 3>& z, double c) {
-  return c + 0.3 * z[0] - 0.2 * z[1] * z[2] + 0.1 * z[2] * z[2] - 0.03;
-}
-template <class T>
-T inner_v(const std::array<T, 3>& z, double c) {
-  return c - 0.25 * z[1] + 0.15 * z[0] * z[2] + 0.05 * z[0] * z[0] + 0.06;
-}
+const std::array<double, 3> kZ0 = tide::test::kSecondOrderZ0;
+using tide::test::inner_u;
+using tide::test::inner_v;
 
 /// f recorded on a tape at kZ0 (tangent e_i on input i) against f with SymDual2<3>.
 template <class F>

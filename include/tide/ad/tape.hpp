@@ -454,24 +454,28 @@ Taped<N> round(const Taped<N>& x) {
   return Taped<N>(std::round(x.v.a));
 }
 
-#define TIDE_AD_TAPED_BINARY(name)                                                         \
-  template <int N>                                                                        \
-  Taped<N> name(const Taped<N>& x, const Taped<N>& y) {                                   \
-    if (x.id < 0 && y.id < 0) return Taped<N>(name(x.v, y.v));                            \
-    using D = Dual<Dual<double, N>, 2>;                                                   \
-    const D r = name(D(x.v, 0), D(y.v, 1));                                               \
-    return detail::taped_binary(x, y, r.a, [&] { return r.v[0]; }, [&] { return r.v[1]; }); \
-  }                                                                                       \
-  template <int N, class S>                                                               \
-    requires std::is_arithmetic_v<S>                                                      \
-  Taped<N> name(const Taped<N>& x, S s) {                                                 \
-    return name(x, Taped<N>(s));                                                          \
-  }                                                                                       \
-  template <int N, class S>                                                               \
-    requires std::is_arithmetic_v<S>                                                      \
-  Taped<N> name(S s, const Taped<N>& y) {                                                 \
-    return name(Taped<N>(s), y);                                                          \
+// A binary function with an arithmetic argument on either side: through a Taped constant.
+#define TIDE_AD_TAPED_MIXED(name)                 \
+  template <int N, class S>                       \
+    requires std::is_arithmetic_v<S>              \
+  Taped<N> name(const Taped<N>& x, S s) {         \
+    return name(x, Taped<N>(s));                  \
+  }                                               \
+  template <int N, class S>                       \
+    requires std::is_arithmetic_v<S>              \
+  Taped<N> name(S s, const Taped<N>& y) {         \
+    return name(Taped<N>(s), y);                  \
   }
+
+#define TIDE_AD_TAPED_BINARY(name)                                                           \
+  template <int N>                                                                          \
+  Taped<N> name(const Taped<N>& x, const Taped<N>& y) {                                     \
+    if (x.id < 0 && y.id < 0) return Taped<N>(name(x.v, y.v));                              \
+    using D = Dual<Dual<double, N>, 2>;                                                     \
+    const D r = name(D(x.v, 0), D(y.v, 1));                                                 \
+    return detail::taped_binary(x, y, r.a, [&] { return r.v[0]; }, [&] { return r.v[1]; }); \
+  }                                                                                         \
+  TIDE_AD_TAPED_MIXED(name)
 TIDE_AD_TAPED_BINARY(atan2)
 TIDE_AD_TAPED_BINARY(hypot)
 #undef TIDE_AD_TAPED_BINARY
@@ -489,16 +493,7 @@ Taped<N> pow(const Taped<N>& x, const Taped<N>& y) {
   const D r = pow(D(x.v, 0), D(y.v, 1));
   return detail::taped_binary(x, y, r.a, [&] { return r.v[0]; }, [&] { return r.v[1]; });
 }
-template <int N, class S>
-  requires std::is_arithmetic_v<S>
-Taped<N> pow(const Taped<N>& x, S s) {
-  return pow(x, Taped<N>(s));
-}
-template <int N, class S>
-  requires std::is_arithmetic_v<S>
-Taped<N> pow(S s, const Taped<N>& y) {
-  return pow(Taped<N>(s), y);
-}
+TIDE_AD_TAPED_MIXED(pow)
 
 /// min, max: the argument chosen by value (the derivative of the branch taken).
 template <int N>
@@ -509,26 +504,9 @@ template <int N>
 Taped<N> max(const Taped<N>& x, const Taped<N>& y) {
   return x.v.a < y.v.a ? y : x;
 }
-template <int N, class S>
-  requires std::is_arithmetic_v<S>
-Taped<N> min(const Taped<N>& x, S s) {
-  return min(x, Taped<N>(s));
-}
-template <int N, class S>
-  requires std::is_arithmetic_v<S>
-Taped<N> min(S s, const Taped<N>& y) {
-  return min(Taped<N>(s), y);
-}
-template <int N, class S>
-  requires std::is_arithmetic_v<S>
-Taped<N> max(const Taped<N>& x, S s) {
-  return max(x, Taped<N>(s));
-}
-template <int N, class S>
-  requires std::is_arithmetic_v<S>
-Taped<N> max(S s, const Taped<N>& y) {
-  return max(Taped<N>(s), y);
-}
+TIDE_AD_TAPED_MIXED(min)
+TIDE_AD_TAPED_MIXED(max)
+#undef TIDE_AD_TAPED_MIXED
 
 template <int N>
 bool isfinite(const Taped<N>& x) {

@@ -188,7 +188,7 @@ class TranscribedNlp {
     // Entries no block writes get their constant; every other entry is written once, as
     // constant + first contribution, by the scatter maps (ScatterMap::assign).
     for (const auto& [k, c] : jac_constant_only_) values[k] = c;
-    with_node_width(jac_width_, [&](auto width) {
+    with_width<&node_widths>(jac_width_, [&](auto width) {
       jacobian_nodes<decltype(width)::value>(x, values.data());
     });
     if constexpr (nb > 0) {
@@ -216,11 +216,11 @@ class TranscribedNlp {
     for (Index k : hess_unwritten_) values[k] = 0;
     const double sigma_u = sigma / scales_.objective;
     if (node_hessian_ == NodeHessian::forward_over_reverse) {
-      with_taped_width(hess_taped_width_, [&](auto width) {
+      with_width<&taped_widths>(hess_taped_width_, [&](auto width) {
         hessian_nodes_taped<decltype(width)::value>(x, sigma_u, lambda, values.data());
       });
     } else {
-      with_node_width(hess_width_, [&](auto width) {
+      with_width<&node_widths>(hess_width_, [&](auto width) {
         hessian_nodes<decltype(width)::value>(x, sigma_u, lambda, values.data());
       });
     }
@@ -297,12 +297,7 @@ class TranscribedNlp {
     return std::pair{w, n};
   }
   /// The width node_widths() rounds `needed` up to.
-  static constexpr int node_width_for(int needed) {
-    const auto [w, n] = node_widths();
-    for (int i = 0; i < n; ++i)
-      if (w[i] >= needed) return w[i];
-    return W;
-  }
+  static constexpr int node_width_for(int needed) { return width_for<&node_widths>(needed); }
   /// The compile-time widths of the Taped<P> of forward-over-reverse: the multiples of 4 below
   /// W (whole 32-byte vectors for the tangents), and W.
   static constexpr auto taped_widths() {
@@ -313,12 +308,7 @@ class TranscribedNlp {
     return std::pair{w, n};
   }
   /// The width taped_widths() rounds a star colour count up to.
-  static constexpr int taped_width_for(int colours) {
-    const auto [w, n] = taped_widths();
-    for (int i = 0; i < n; ++i)
-      if (w[i] >= colours) return w[i];
-    return W;
-  }
+  static constexpr int taped_width_for(int colours) { return width_for<&taped_widths>(colours); }
   /// Point index of collocation node ci.
   int collocation_point(int ci) const { return colloc_[ci]; }
   Index path_row(int ci, int j) const { return path_base_ + ci * nc + j; }
@@ -352,24 +342,23 @@ class TranscribedNlp {
   using JetB = ad::Dual<double, Wb>;
   using Jet2B = ad::SymDual2<Wb>;
 
-  /// f(std::integral_constant<int, w>) for the node width w == width (one of node_widths()).
-  template <int I = 0, class F>
-  static void with_node_width(int width, F&& f) {
-    constexpr auto widths = node_widths();
-    if constexpr (I < widths.second) {
-      constexpr int w = widths.first[I];
-      if (w == width || I + 1 == widths.second) f(std::integral_constant<int, w>{});
-      else with_node_width<I + 1>(width, std::forward<F>(f));
-    }
+  /// The first of Widths() (a list of compile-time widths, widest last) >= needed.
+  template <auto Widths>
+  static constexpr int width_for(int needed) {
+    const auto [w, n] = Widths();
+    for (int i = 0; i < n; ++i)
+      if (w[i] >= needed) return w[i];
+    return W;
   }
-  /// The same for the widths of taped_widths().
-  template <int I = 0, class F>
-  static void with_taped_width(int width, F&& f) {
-    constexpr auto widths = taped_widths();
+  /// f(std::integral_constant<int, w>) for the width w == width of Widths() (node_widths() or
+  /// taped_widths()).
+  template <auto Widths, int I = 0, class F>
+  static void with_width(int width, F&& f) {
+    constexpr auto widths = Widths();
     if constexpr (I < widths.second) {
       constexpr int w = widths.first[I];
       if (w == width || I + 1 == widths.second) f(std::integral_constant<int, w>{});
-      else with_taped_width<I + 1>(width, std::forward<F>(f));
+      else with_width<Widths, I + 1>(width, std::forward<F>(f));
     }
   }
 
