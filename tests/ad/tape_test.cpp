@@ -243,4 +243,20 @@ TEST(Tape, EigenVectorsOfTapedWork) {
   EXPECT_NEAR(tape.adjoint(1).v[1], 2 * (a + b) + 4 * b, 1e-14);
 }
 
+TEST(Tape, BadUseIsAClearError) {
+  Tape<2> tape;
+  tape.start(2);
+  EXPECT_THROW(tape.input(0.5, 2), tide::BoundsError);   // id outside the inputs of start()
+  EXPECT_THROW(tape.input(0.5, -1), tide::BoundsError);
+  const Taped<2> x = tape.input(0.5, 0);
+  EXPECT_THROW(tape.reverse(x.id + 5, 1.0), tide::BoundsError);  // not a variable of the tape
+  Tape<2> other;
+  other.start(2);
+  const Taped<2> y = other.input(0.7, 1);
+  EXPECT_THROW(x * y, tide::Error);  // variables of two tapes in one operation
+  EXPECT_THROW(x + y, tide::Error);
+  EXPECT_THROW(x - y, tide::Error);
+  EXPECT_THROW(x / y, tide::Error);
+}
+
 }  // namespace

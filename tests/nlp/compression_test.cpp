@@ -53,6 +53,7 @@ void check_compression(const P& problem, Method method, const Mesh& mesh) {
   nlp.jacobian_values(x, j0);
   nlp.jacobian_values(x, j1);
   for (std::size_t k = 0; k < j0.size(); ++k) EXPECT_EQ(j0[k], j1[k]) << "Jacobian entry " << k;
+  EXPECT_THROW(nlp.set_node_hessian(static_cast<tide::nlp::NodeHessian>(7)), tide::OptionError);
   // Both node Hessian methods write every entry; they agree to rounding.
   EXPECT_GE(nlp.hessian_taped_width(), nlp.hessian_colours());
   EXPECT_LE(nlp.hessian_colours(), std::max(nlp.hessian_inputs(), 1));

@@ -14,8 +14,8 @@
 ///                                    + sum_ij H_kij dy_i/dz_a dy_j/dz_b.
 /// The function must be a generic callable taking `const std::array<S, M>&` and
 /// returning `std::array<S, K>` for every scalar S of tide (double, Dual,
-/// Dual2, SymDual2, SparsityScalar); with SymDual2 the sub-model is evaluated with
-/// SymDual2<M>.
+/// Dual2, SymDual2, SparsityScalar, Taped); with SymDual2 the sub-model is evaluated with
+/// SymDual2<M>, with Taped it is recorded like the rest of the function.
 #pragma once
 
 #include <array>
@@ -151,7 +151,7 @@ auto compose(const F& f, const std::array<T, M>& y) {
   } else {
     static_assert(std::is_arithmetic_v<T>,
                   "tide::ad::compose: unsupported scalar; expected double, Dual<double, N>, "
-                  "Dual2<N>, SymDual2<N> or SparsityScalar<N>");
+                  "Dual2<N>, SymDual2<N>, SparsityScalar<N> or Taped<N>");
   }
 }
 

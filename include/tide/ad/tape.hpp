@@ -9,11 +9,11 @@
 /// Why: SymDual2<N> carries 1 + N + N (N + 1) / 2 numbers through every operation, so a
 /// Hessian costs O(N^2) per operation; forward-over-reverse costs O(N) per operation and edge
 /// (one Dual<double, N> product per nonlinear edge in the sweep, a scaled add per linear one).
-/// Above ten inputs or so it wins; tide::nlp chooses between them at setup.
+/// tide::nlp chooses between them at setup (the tape from 12 Hessian inputs on).
 ///
 /// - Record: `tape.start(n)`, inputs `tape.input(z_i, i)` (tangent e_i, id i < n), constants
-///   `Taped<N>(c)`; evaluate the function; `tape.reverse(y)` on its (scalar) result; read
-///   `tape.adjoint(i)`: `.a` = dy/dz_i, `.v[j]` = d2y/dz_i dz_j.
+///   `Taped<N>(c)`; evaluate the function; `tape.reverse(y.id, y.scale)` on its (scalar)
+///   result; read `tape.adjoint(i)`: `.a` = dy/dz_i, `.v[j]` = d2y/dz_i dz_j.
 /// - The tape is re-recorded at every evaluation, so model branches (`if (x > 0)`) are
 ///   followed as they are taken, as with the forward scalars. Its buffers keep their
 ///   capacity: after the first evaluation of a function of that size nothing is allocated.
@@ -34,11 +34,21 @@
 
 #include <tide/ad/dual.hpp>
 #include <tide/ad/dual_math.hpp>
+#include <tide/core/error.hpp>
 
 namespace tide::ad {
 
 template <int N>
 class Tape;
+
+namespace detail {
+/// Thrown (cold path) when an operation combines variables of two different tapes.
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_mixed_tapes() {
+  ::tide::detail::throw_error<::tide::Error>(
+      "Taped: an operation combines variables recorded on two different tapes; every active "
+      "argument of one evaluation must come from the same Tape");
+}
+}  // namespace detail
 
 /// A scalar recorded on a Tape<N>: its value with N tangents, and its variable id on the tape
 /// (-1: a constant, which records nothing).
@@ -132,9 +142,17 @@ class Tape {
     partials_.clear();
   }
   /// Input i: value `value`, tangent e_i (0 <= i < N, i < the inputs of start()).
-  Taped<N> input(double value, int i) { return Taped<N>(Value(value, i), this, i); }
+  /// @throws tide::BoundsError when i is not in [0, inputs) or (as a tangent) not in [0, N).
+  Taped<N> input(double value, int i) {
+    check_input(i);
+    return Taped<N>(Value(value, i), this, i);
+  }
   /// Input with a given value and tangents.
-  Taped<N> input(const Value& value, int i) { return Taped<N>(value, this, i); }
+  /// @throws tide::BoundsError when i is not in [0, inputs).
+  Taped<N> input(const Value& value, int i) {
+    check_input(i);
+    return Taped<N>(value, this, i);
+  }
 
   /// Records r = f(a, b) with constant (double) partials ca, cb; b < 0: unary. Returns r's id.
   int record_linear(int a, double ca, int b, double cb) {
@@ -175,7 +193,12 @@ class Tape {
       y.a = 0.0;
       detail::zero_doubles<N>(y.v.data());
     }
-    for (const Seed& seed : seeds) adjoints_[static_cast<std::size_t>(seed.id)].a += seed.weight;
+    for (const Seed& seed : seeds) {
+      TIDE_CHECK(seed.id >= 0 && static_cast<std::size_t>(seed.id) < count, BoundsError,
+                 "Tape::reverse: seed variable " << seed.id << " is not on this tape (it has "
+                                                 << count << " variables since start())");
+      adjoints_[static_cast<std::size_t>(seed.id)].a += seed.weight;
+    }
     for (std::size_t k = ops_.size(); k-- > 0;) {
       const Op& op = ops_[k];
       const Value r = adjoints_[static_cast<std::size_t>(inputs_) + k];  // updates write others
@@ -195,6 +218,11 @@ class Tape {
   std::size_t size() const noexcept { return ops_.size(); }
 
  private:
+  void check_input(int i) const {
+    TIDE_CHECK(i >= 0 && i < inputs_, BoundsError,
+               "Tape::input: input id " << i << " is outside [0, " << inputs_
+                                        << "); expected 0 <= id < the inputs given to start()");
+  }
   struct Op {
     int a, b;       // argument ids (b < 0: unary)
     int partial;    // index of a's partial in partials_ (b's follows); < 0: ca, cb
@@ -246,6 +274,7 @@ Taped<N> taped_binary(const Taped<N>& x, const Taped<N>& y, const Dual<double, N
   if (x.id < 0 && y.id < 0) return Taped<N>(r);
   if (y.id < 0) return Taped<N>(r, x.tape, x.tape->record(x.id, x.scale, px()));
   if (x.id < 0) return Taped<N>(r, y.tape, y.tape->record(y.id, y.scale, py()));
+  if (x.tape != y.tape) [[unlikely]] throw_mixed_tapes();
   return Taped<N>(r, x.tape, x.tape->record(x.id, x.scale, px(), y.id, y.scale, py()));
 }
 }  // namespace detail
@@ -272,6 +301,7 @@ Taped<N> operator+(const Taped<N>& x, const Taped<N>& y) {
   if (x.id < 0 && y.id < 0) return Taped<N>(r);
   if (x.id < 0) return Taped<N>(r, y.tape, y.id, y.scale);  // c + y: y's variable
   if (y.id < 0) return Taped<N>(r, x.tape, x.id, x.scale);
+  if (x.tape != y.tape) [[unlikely]] detail::throw_mixed_tapes();
   return Taped<N>(r, x.tape, x.tape->record_linear(x.id, x.scale, y.id, y.scale));
 }
 template <int N>
@@ -280,6 +310,7 @@ Taped<N> operator-(const Taped<N>& x, const Taped<N>& y) {
   if (x.id < 0 && y.id < 0) return Taped<N>(r);
   if (y.id < 0) return Taped<N>(r, x.tape, x.id, x.scale);
   if (x.id < 0) return detail::taped_scaled(y, r, -1.0);
+  if (x.tape != y.tape) [[unlikely]] detail::throw_mixed_tapes();
   return Taped<N>(r, x.tape, x.tape->record_linear(x.id, x.scale, y.id, -y.scale));
 }
 template <int N>
@@ -288,6 +319,7 @@ Taped<N> operator*(const Taped<N>& x, const Taped<N>& y) {
   // Constants have zero tangents: c y is y rescaled.
   if (y.id < 0) return detail::taped_scaled(x, r, y.v.a);
   if (x.id < 0) return detail::taped_scaled(y, r, x.v.a);
+  if (x.tape != y.tape) [[unlikely]] detail::throw_mixed_tapes();
   return Taped<N>(r, x.tape, x.tape->record(x.id, x.scale, y.v, y.id, y.scale, x.v));
 }
 template <int N>

@@ -11,8 +11,10 @@
 ///   of colours of a column colouring of the block (sparse/colouring.hpp), its
 ///   Lagrangian Hessian block from one pass with SymDual2<Q> on the multiplier
 ///   weighted sum, Q the number of inputs that appear in a nonzero second
-///   derivative (the others are constants of that pass); P and Q are rounded up
-///   at setup to one of a few compile-time widths <= W (node_widths());
+///   derivative (the others are constants of that pass), or, from Q = 12 on, by
+///   forward-over-reverse with Taped (ad/tape.hpp) along a star colouring
+///   (NodeHessian); P and Q are rounded up at setup to one of a few
+///   compile-time widths <= W (node_widths(), taped_widths());
 ///   multipliers are run-time inputs, nothing is re-taped;
 /// - blocks are scattered into fixed global patterns through maps built once,
 ///   from the transcription's declared structure and the structural pattern of
@@ -261,13 +263,18 @@ class TranscribedNlp {
   int jacobian_seed_width() const { return jac_width_; }
   /// Node inputs that appear in a nonzero second derivative of the node terms.
   int hessian_inputs() const { return hess_inputs_; }
-  /// Width Q of the SymDual2<Q> or Taped<Q> that evaluates the node Hessian blocks
-  /// (>= hessian_inputs()).
+  /// Width Q of the SymDual2<Q> that evaluates the node Hessian blocks (>= hessian_inputs());
+  /// forward-over-reverse uses hessian_taped_width().
   int hessian_seed_width() const { return hess_width_; }
   /// How the node Hessian blocks are evaluated (chosen at setup, see default_node_hessian()).
   NodeHessian node_hessian() const { return node_hessian_; }
   /// Overrides the choice of setup; both give the exact Hessian (equal to rounding).
+  /// @throws OptionError for a value that is not a NodeHessian.
   void set_node_hessian(NodeHessian method) {
+    TIDE_CHECK(method == NodeHessian::symmetric_dual || method == NodeHessian::forward_over_reverse,
+               OptionError, "set_node_hessian: " << static_cast<int>(method)
+                                                 << " is not a NodeHessian (expected symmetric_dual "
+                                                    "or forward_over_reverse)");
     if (method == node_hessian_) return;
     node_hessian_ = method;
     build_node_hessian_map();
