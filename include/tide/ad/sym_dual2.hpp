@@ -32,6 +32,7 @@
 #include <numbers>
 #include <type_traits>
 
+#include <tide/ad/chunks.hpp>
 #include <tide/ad/dual.hpp>
 
 namespace tide::ad {

@@ -32,6 +32,7 @@
 #include <type_traits>
 #include <vector>
 
+#include <tide/ad/chunks.hpp>
 #include <tide/ad/dual.hpp>
 #include <tide/ad/dual_math.hpp>
 #include <tide/core/error.hpp>
