@@ -2,7 +2,8 @@
 /// @brief Tests of the compressed node evaluations of TranscribedNlp: the Jacobian colouring is
 ///        valid and uses fewer directions than the node width where the structure allows it, the
 ///        Hessian pass seeds only the inputs with second derivatives, and the first-write scatter
-///        gives values independent of what the output buffers held before.
+///        gives values independent of what the output buffers held before; the Jacobian is stored
+///        node by node (each node's block one contiguous range), its structure without duplicates.
 ///
 /// Oracles: exactness of the values is the derivative battery's job (central differences,
 /// derivative_battery_test.cpp) and the colouring's validity is tested in
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "examples/classic/problems.hpp"
@@ -39,6 +41,22 @@ void check_compression(const P& problem, Method method, const Mesh& mesh) {
   EXPECT_GE(nlp.hessian_seed_width(), nlp.hessian_inputs());
   EXPECT_LE(nlp.hessian_seed_width(), Nlp::W);
   EXPECT_EQ(nlp.jacobian_seed_width(), Nlp::node_width_for(nlp.jacobian_colours()));
+
+  // Storage order: each node's Jacobian block is one contiguous range of the values, and the
+  // structure handed out matches the pattern's lookup entry by entry, without duplicates.
+  EXPECT_EQ(nlp.jacobian_contiguous_nodes(), nlp.collocation_count());
+  {
+    const auto nnz = static_cast<std::size_t>(nlp.jacobian_nonzeros());
+    std::vector<tide::Index> rows(nnz), cols(nnz);
+    nlp.jacobian_structure(rows, cols);
+    std::vector<std::pair<tide::Index, tide::Index>> entries;
+    for (std::size_t k = 0; k < nnz; ++k) {
+      EXPECT_EQ(nlp.jacobian_pattern().find(rows[k], cols[k]), static_cast<tide::Index>(k));
+      entries.emplace_back(rows[k], cols[k]);
+    }
+    std::sort(entries.begin(), entries.end());
+    EXPECT_EQ(std::adjacent_find(entries.begin(), entries.end()), entries.end());
+  }
 
   std::vector<double> x(static_cast<std::size_t>(nlp.variables()));
   nlp.initial_point(x);

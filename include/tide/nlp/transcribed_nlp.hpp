@@ -19,6 +19,8 @@
 /// - blocks are scattered into fixed global patterns through maps built once,
 ///   from the transcription's declared structure and the structural pattern of
 ///   the user's functions (found with SparsityScalar), never from finite differences;
+/// - the Jacobian nonzeros are stored (jacobian_structure) in the order the node
+///   blocks first write them, node by node: each node fills one contiguous range;
 /// - constraint rows: defects (e * nx + k), then path constraints (node by node),
 ///   then boundary constraints.
 /// Evaluations allocate no heap memory.
@@ -187,9 +189,11 @@ class TranscribedNlp {
   }
   void jacobian_values(std::span<const double> xs, std::span<double> values) {
     const double* x = unscale(xs);
-    // Entries no block writes get their constant; every other entry is written once, as
-    // constant + first contribution, by the scatter maps (ScatterMap::assign).
-    for (const auto& [k, c] : jac_constant_only_) values[k] = c;
+    // Entries no block writes (the tail of the storage order) get their constant; every other
+    // entry is written once, as constant + first contribution, by the scatter maps
+    // (ScatterMap::assign; node by node, each node's first writes in one contiguous range).
+    std::copy(jacobian_constant_.begin() + jac_constant_tail_, jacobian_constant_.end(),
+              values.begin() + jac_constant_tail_);
     with_width<&node_widths>(jac_width_, [&](auto width) {
       jacobian_nodes<decltype(width)::value>(x, values.data());
     });
@@ -259,6 +263,9 @@ class TranscribedNlp {
   int collocation_count() const { return static_cast<int>(colloc_.size()); }
   /// Colours of the column colouring of the node Jacobian block (directions needed).
   int jacobian_colours() const { return jac_colours_; }
+  /// Nodes whose Jacobian block fills one contiguous range of the values (all of them, by the
+  /// storage order; fewer would mean the scatter reads targets again).
+  int jacobian_contiguous_nodes() const { return jac_nodes_.contiguous_terms(); }
   /// Width P of the Dual<double, P> that evaluates the node Jacobian blocks (>= colours).
   int jacobian_seed_width() const { return jac_width_; }
   /// Node inputs that appear in a nonzero second derivative of the node terms.
@@ -1043,10 +1050,26 @@ class TranscribedNlp {
       std::vector<unsigned char> written(static_cast<std::size_t>(jacobian_.nonzeros()), 0);
       jac_nodes_.split_first_writes(written, jacobian_constant_.data());
       if constexpr (nb > 0) jac_boundary_.split_first_writes(written, jacobian_constant_.data());
-      jac_constant_only_.clear();
+      // Store the nonzeros in the order of the first writes (node by node, then the boundary
+      // block, then the entries only the constant part has): each node's block then fills one
+      // contiguous range, written in sequence (docs/math/assembly.md, "Storage order").
+      std::vector<Index> order;  // order[new index] = compressed-row index
+      order.reserve(static_cast<std::size_t>(jacobian_.nonzeros()));
+      jac_nodes_.first_write_order(order);
+      if constexpr (nb > 0) jac_boundary_.first_write_order(order);
+      jac_constant_tail_ = static_cast<Index>(order.size());
       for (Index k = 0; k < jacobian_.nonzeros(); ++k)
-        if (!written[static_cast<std::size_t>(k)])
-          jac_constant_only_.emplace_back(k, jacobian_constant_[static_cast<std::size_t>(k)]);
+        if (!written[static_cast<std::size_t>(k)]) order.push_back(k);
+      std::vector<Index> position(order.size());
+      std::vector<double> constant(order.size());
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        position[static_cast<std::size_t>(order[i])] = static_cast<Index>(i);
+        constant[i] = jacobian_constant_[static_cast<std::size_t>(order[i])];
+      }
+      jacobian_.reorder(position);
+      jacobian_constant_ = std::move(constant);
+      jac_nodes_.remap_targets(position);
+      jac_boundary_.remap_targets(position);
     }
 
     // Gradient of the objective (dense vector; entries scaled by s_z / s_f).
@@ -1195,9 +1218,9 @@ class TranscribedNlp {
   std::vector<int> hess_star_source_;  // (a * W + b) -> index in the Taped block H S
 
   sparse::Pattern jacobian_, hessian_;
-  std::vector<double> jacobian_constant_;
-  // Jacobian entries no block writes, with their constant (one stream, no gather).
-  std::vector<std::pair<Index, double>> jac_constant_only_;
+  std::vector<double> jacobian_constant_;  // in storage order
+  // Entries from here on are written by no block: they take their constant (one copy).
+  Index jac_constant_tail_ = 0;
   std::vector<Index> hess_unwritten_;     // Hessian entries no block writes (kept at 0)
   sparse::ScatterMap jac_nodes_, jac_boundary_, grad_nodes_, grad_boundary_, hess_nodes_,
       hess_boundary_;

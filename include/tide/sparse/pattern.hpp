@@ -1,11 +1,13 @@
 /// @file pattern.hpp
 /// @brief Sparsity patterns in coordinate form, built once from the terms'
-/// entries: sorted by (row, column), duplicates merged, with O(log) lookup.
+/// entries: sorted by (row, column), duplicates merged, with O(log) lookup;
+/// optionally stored in an order of the owner's choosing (reorder).
 ///
 /// Layer: sparse (uses core).
 #pragma once
 
 #include <algorithm>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -14,8 +16,9 @@
 
 namespace tide::sparse {
 
-/// A fixed sparsity pattern: nonzero k sits at (rows()[k], cols()[k]); entries
-/// are sorted by row, then column (compressed-row order).
+/// A fixed sparsity pattern: nonzero k sits at (rows()[k], cols()[k]). Built in
+/// compressed-row order (by row, then column); reorder() puts the nonzeros in any
+/// other order (the order of an evaluation's writes, say), find() follows it.
 class Pattern {
  public:
   Pattern() = default;
@@ -47,16 +50,50 @@ class Pattern {
   /// Index of the nonzero at (r, c), or -1 when (r, c) is structurally zero.
   Index find(Index r, Index c) const {
     if (r < 0 || r >= n_rows_) return -1;
-    const auto begin = cols_.begin() + row_start_[static_cast<std::size_t>(r)];
-    const auto end = cols_.begin() + row_start_[static_cast<std::size_t>(r) + 1];
+    const std::vector<Index>& sorted = position_.empty() ? cols_ : csr_cols_;
+    const auto begin = sorted.begin() + row_start_[static_cast<std::size_t>(r)];
+    const auto end = sorted.begin() + row_start_[static_cast<std::size_t>(r) + 1];
     const auto it = std::lower_bound(begin, end, c);
-    return (it != end && *it == c) ? static_cast<Index>(it - cols_.begin()) : -1;
+    if (it == end || *it != c) return -1;
+    const auto k = static_cast<Index>(it - sorted.begin());
+    return position_.empty() ? k : position_[static_cast<std::size_t>(k)];
+  }
+
+  /// Moves nonzero k (of the current order) to index new_position[k]; rows(), cols() and
+  /// find() follow. new_position must be a permutation of 0 .. nonzeros()-1.
+  void reorder(const std::vector<Index>& new_position) {
+    const auto n = rows_.size();
+    TIDE_CHECK(new_position.size() == n, SizeError,
+               "Pattern::reorder: " + std::to_string(new_position.size()) +
+                   " positions given for " + std::to_string(n) + " nonzeros");
+    std::vector<unsigned char> taken(n, 0);
+    for (Index p : new_position) {
+      TIDE_CHECK(p >= 0 && static_cast<std::size_t>(p) < n && !taken[static_cast<std::size_t>(p)],
+                 Error, "Pattern::reorder: the positions are not a permutation (position " +
+                            std::to_string(p) + ")");
+      taken[static_cast<std::size_t>(p)] = 1;
+    }
+    if (position_.empty()) {  // first reorder: keep the sorted columns for find()
+      csr_cols_ = cols_;
+      position_.resize(n);
+      for (std::size_t k = 0; k < n; ++k) position_[k] = static_cast<Index>(k);
+    }
+    for (Index& p : position_) p = new_position[static_cast<std::size_t>(p)];
+    std::vector<Index> rows(n), cols(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      rows[static_cast<std::size_t>(new_position[k])] = rows_[k];
+      cols[static_cast<std::size_t>(new_position[k])] = cols_[k];
+    }
+    rows_ = std::move(rows);
+    cols_ = std::move(cols);
   }
 
  private:
   Index n_rows_ = 0, n_cols_ = 0;
   std::vector<Index> rows_, cols_;
   std::vector<Index> row_start_;
+  // After reorder(): the columns in compressed-row order and, for each of those, its index.
+  std::vector<Index> csr_cols_, position_;
 };
 
 }  // namespace tide::sparse

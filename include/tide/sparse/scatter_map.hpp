@@ -6,40 +6,39 @@
 /// Layer: sparse (uses core). Applying a map is one fused multiply-add per
 /// entry and allocates nothing. `split_first_writes` + `assign` let an evaluation
 /// write each global entry once instead of clearing (or copying a constant part into)
-/// the whole output first and adding to it.
+/// the whole output first and adding to it. When the owner stores the global entries in
+/// the order of the first writes (`first_write_order`, then `remap_targets`), each term's
+/// first writes fill one contiguous range: assign() then streams through it without
+/// reading the targets.
 #pragma once
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
+#include "tide/core/error.hpp"
 #include "tide/core/types.hpp"
 
 namespace tide::sparse {
 
-/// One scatter entry: global[target] += coefficient * local[source].
-struct ScatterEntry {
-  int source;
-  Index target;
-  double coefficient;
-};
-
 /// Scatter entries grouped by term (node): the entries of term i are
-/// entries[offsets[i] .. offsets[i+1]).
+/// k = offsets[i] .. offsets[i+1]-1, each global[target[k]] += coefficient[k] * local[source[k]].
+/// Stored as separate arrays so that a pass reads only what it needs.
 class ScatterMap {
  public:
-  void begin_term() { offsets_.push_back(static_cast<Index>(entries_.size())); }
+  void begin_term() { offsets_.push_back(static_cast<Index>(sources_.size())); }
   void add(int source, Index target, double coefficient) {
-    entries_.push_back(ScatterEntry{source, target, coefficient});
+    sources_.push_back(source);
+    targets_.push_back(target);
+    coefficients_.push_back(coefficient);
   }
-  void finish() { offsets_.push_back(static_cast<Index>(entries_.size())); }
+  void finish() { offsets_.push_back(static_cast<Index>(sources_.size())); }
 
   /// global[target] += coefficient * local[source] for every entry of term i.
   void apply(int term, const double* local, double* global) const {
     const Index end = offsets_[static_cast<std::size_t>(term) + 1];
-    for (Index k = offsets_[static_cast<std::size_t>(term)]; k < end; ++k) {
-      const ScatterEntry& e = entries_[static_cast<std::size_t>(k)];
-      global[e.target] += e.coefficient * local[e.source];
-    }
+    for (Index k = offsets_[static_cast<std::size_t>(term)]; k < end; ++k)
+      global[targets_[k]] += coefficients_[k] * local[sources_[k]];
   }
 
   /// Reorders the entries of every term so that its first writes come first: an entry is a
@@ -54,27 +53,49 @@ class ScatterMap {
   void split_first_writes(std::vector<unsigned char>& written, const double* base = nullptr) {
     firsts_.assign(offsets_.empty() ? 0 : offsets_.size() - 1, 0);
     based_.assign(firsts_.size(), 0);
-    std::vector<ScatterEntry> rest, unbased;
+    std::vector<Index> based, unbased, rest;
     for (std::size_t t = 0; t + 1 < offsets_.size(); ++t) {
-      rest.clear();
+      based.clear();
       unbased.clear();
-      const auto begin = entries_.begin() + offsets_[t], end = entries_.begin() + offsets_[t + 1];
-      auto out = begin;
-      for (auto it = begin; it != end; ++it) {
-        unsigned char& w = written[static_cast<std::size_t>(it->target)];
+      rest.clear();
+      for (Index k = offsets_[t]; k < offsets_[t + 1]; ++k) {
+        unsigned char& w = written[static_cast<std::size_t>(targets_[k])];
         if (!w) {
           w = 1;
-          if (base == nullptr || base[it->target] != 0.0) *out++ = *it;
-          else unbased.push_back(*it);
+          (base == nullptr || base[targets_[k]] != 0.0 ? based : unbased).push_back(k);
         } else {
-          rest.push_back(*it);
+          rest.push_back(k);
         }
       }
-      based_[t] = static_cast<Index>(out - begin);
-      out = std::copy(unbased.begin(), unbased.end(), out);
-      firsts_[t] = static_cast<Index>(out - begin);
-      std::copy(rest.begin(), rest.end(), out);
+      based_[t] = static_cast<Index>(based.size());
+      firsts_[t] = static_cast<Index>(based.size() + unbased.size());
+      based.insert(based.end(), unbased.begin(), unbased.end());
+      based.insert(based.end(), rest.begin(), rest.end());
+      permute_term(t, based);
     }
+    find_contiguous_first_writes();
+  }
+
+  /// Appends, term by term, the targets of the first writes (in the order assign() writes
+  /// them) to `order`: storing the global entries in this order makes every term's first
+  /// writes one contiguous range. Requires split_first_writes().
+  void first_write_order(std::vector<Index>& order) const {
+    TIDE_CHECK(firsts_.size() + 1 == offsets_.size(), Error,
+               "ScatterMap::first_write_order needs split_first_writes first");
+    for (std::size_t t = 0; t < firsts_.size(); ++t)
+      for (Index k = offsets_[t]; k < offsets_[t] + firsts_[t]; ++k) order.push_back(targets_[k]);
+  }
+
+  /// Renames every target: target -> new_position[target] (after the global entries have
+  /// been reordered, e.g. by Pattern::reorder with the same permutation).
+  void remap_targets(const std::vector<Index>& new_position) {
+    for (Index& target : targets_) {
+      TIDE_CHECK(target >= 0 && static_cast<std::size_t>(target) < new_position.size(),
+                 BoundsError, "ScatterMap::remap_targets: target " + std::to_string(target) +
+                                  " has no new position");
+      target = new_position[static_cast<std::size_t>(target)];
+    }
+    find_contiguous_first_writes();
   }
 
   /// After split_first_writes: global[target] = base[target] + coefficient * local[source] for
@@ -83,28 +104,77 @@ class ScatterMap {
   void assign(int term, const double* local, const double* base, double* global) const {
     const auto t = static_cast<std::size_t>(term);
     const Index begin = offsets_[t], mid = begin + firsts_[t], end = offsets_[t + 1];
-    const ScatterEntry* e = entries_.data();
-    if (base != nullptr) {
-      const Index based = begin + based_[t];
-      for (Index k = begin; k < based; ++k)
-        global[e[k].target] = base[e[k].target] + e[k].coefficient * local[e[k].source];
-      for (Index k = based; k < mid; ++k)
-        global[e[k].target] = e[k].coefficient * local[e[k].source];
+    const Index based_end = base != nullptr ? begin + based_[t] : begin;
+    const int* source = sources_.data();
+    const Index* target = targets_.data();
+    const double* coefficient = coefficients_.data();
+    if (const Index first = first_target_[t]; first >= 0) {
+      // The first writes fill global[first ...] in entry order: no target reads.
+      const int* s = source + begin;
+      const double* c = coefficient + begin;
+      double* out = global + first;
+      const Index n_based = based_end - begin, n_first = mid - begin;
+      for (Index j = 0; j < n_based; ++j) out[j] = base[first + j] + c[j] * local[s[j]];
+      for (Index j = n_based; j < n_first; ++j) out[j] = c[j] * local[s[j]];
     } else {
-      for (Index k = begin; k < mid; ++k)
-        global[e[k].target] = e[k].coefficient * local[e[k].source];
+      for (Index k = begin; k < based_end; ++k)
+        global[target[k]] = base[target[k]] + coefficient[k] * local[source[k]];
+      for (Index k = based_end; k < mid; ++k)
+        global[target[k]] = coefficient[k] * local[source[k]];
     }
-    for (Index k = mid; k < end; ++k) global[e[k].target] += e[k].coefficient * local[e[k].source];
+    for (Index k = mid; k < end; ++k) global[target[k]] += coefficient[k] * local[source[k]];
   }
 
-  Index size() const { return static_cast<Index>(entries_.size()); }
+  Index size() const { return static_cast<Index>(sources_.size()); }
   int terms() const { return offsets_.empty() ? 0 : static_cast<int>(offsets_.size()) - 1; }
+  /// Terms whose first writes fill one contiguous range of the global entries (assign()
+  /// streams through those without reading targets).
+  int contiguous_terms() const {
+    return static_cast<int>(std::count_if(first_target_.begin(), first_target_.end(),
+                                          [](Index f) { return f >= 0; }));
+  }
 
  private:
-  std::vector<ScatterEntry> entries_;
+  /// Puts the entries of term t in the order `entries` (indices into the arrays).
+  void permute_term(std::size_t t, const std::vector<Index>& entries) {
+    std::vector<int> s;
+    std::vector<Index> g;
+    std::vector<double> c;
+    for (Index k : entries) {
+      s.push_back(sources_[k]);
+      g.push_back(targets_[k]);
+      c.push_back(coefficients_[k]);
+    }
+    std::copy(s.begin(), s.end(), sources_.begin() + offsets_[t]);
+    std::copy(g.begin(), g.end(), targets_.begin() + offsets_[t]);
+    std::copy(c.begin(), c.end(), coefficients_.begin() + offsets_[t]);
+  }
+
+  /// first_target_[t] = the target of term t's first first write when its first writes have
+  /// consecutive targets (0 when it has none), -1 otherwise (or before split_first_writes).
+  void find_contiguous_first_writes() {
+    first_target_.assign(offsets_.empty() ? 0 : offsets_.size() - 1, -1);
+    if (firsts_.size() != first_target_.size()) return;
+    for (std::size_t t = 0; t < firsts_.size(); ++t) {
+      const Index begin = offsets_[t], n = firsts_[t];
+      if (n == 0) {  // nothing to write first: trivially contiguous
+        first_target_[t] = 0;
+        continue;
+      }
+      bool consecutive = true;
+      for (Index j = 1; j < n && consecutive; ++j)
+        consecutive = targets_[begin + j] == targets_[begin] + j;
+      if (consecutive) first_target_[t] = targets_[begin];
+    }
+  }
+
+  std::vector<int> sources_;
+  std::vector<Index> targets_;
+  std::vector<double> coefficients_;
   std::vector<Index> offsets_;
-  std::vector<Index> firsts_;  // per term: number of first writes (split_first_writes)
-  std::vector<Index> based_;   // per term: first writes that read the base (the leading ones)
+  std::vector<Index> firsts_;        // per term: number of first writes (split_first_writes)
+  std::vector<Index> based_;         // per term: first writes that read the base (the leading ones)
+  std::vector<Index> first_target_;  // per term: target of the first first write if contiguous
 };
 
 }  // namespace tide::sparse

@@ -1,0 +1,198 @@
+/// @file scatter_map_test.cpp
+/// @brief Tests of tide/sparse/pattern.hpp (lookup, reorder) and tide/sparse/scatter_map.hpp
+///        (apply, the first-write split, the storage order of the first writes).
+///
+/// Oracle: a plain accumulation of every entry into a dense vector (base + sum of
+/// coefficient * local over the entries of all terms), independent of the split and of the
+/// reordering; lookups are checked against the entries they were built from.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <random>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "tide/core/error.hpp"
+#include "tide/sparse/pattern.hpp"
+#include "tide/sparse/scatter_map.hpp"
+
+namespace {
+
+using tide::Index;
+using tide::sparse::Pattern;
+using tide::sparse::ScatterMap;
+
+struct Entry {
+  int source;
+  Index target;
+  double coefficient;
+};
+
+/// Random terms over `targets` global entries: each term has up to 12 entries reading a local
+/// block of `slots`; targets repeat within and across terms (shared entries).
+std::vector<std::vector<Entry>> random_terms(std::mt19937& rng, int terms, Index targets, int slots) {
+  std::uniform_int_distribution<int> count(0, 12), slot(0, slots - 1);
+  std::uniform_int_distribution<Index> target(0, targets - 1);
+  std::uniform_real_distribution<double> coefficient(-2.0, 2.0);
+  std::vector<std::vector<Entry>> out(static_cast<std::size_t>(terms));
+  for (auto& term : out)
+    for (int n = count(rng); n > 0; --n) term.push_back({slot(rng), target(rng), coefficient(rng)});
+  return out;
+}
+
+ScatterMap build(const std::vector<std::vector<Entry>>& terms) {
+  ScatterMap map;
+  for (const auto& term : terms) {
+    map.begin_term();
+    for (const Entry& e : term) map.add(e.source, e.target, e.coefficient);
+  }
+  map.finish();
+  return map;
+}
+
+/// base + every entry's contribution, accumulated naively.
+std::vector<double> reference(const std::vector<std::vector<Entry>>& terms,
+                              const std::vector<std::vector<double>>& locals,
+                              const std::vector<double>& base) {
+  std::vector<double> out = base;
+  for (std::size_t t = 0; t < terms.size(); ++t)
+    for (const Entry& e : terms[t])
+      out[static_cast<std::size_t>(e.target)] += e.coefficient * locals[t][static_cast<std::size_t>(e.source)];
+  return out;
+}
+
+TEST(Pattern, FindsEveryEntryAndFollowsAReorder) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<Index> row(0, 29), col(0, 19);
+  std::vector<std::pair<Index, Index>> entries;
+  for (int k = 0; k < 200; ++k) entries.emplace_back(row(rng), col(rng));
+  Pattern p(30, 20, entries);
+  const std::set<std::pair<Index, Index>> unique(entries.begin(), entries.end());
+  ASSERT_EQ(static_cast<std::size_t>(p.nonzeros()), unique.size());
+
+  for (int round = 0; round < 2; ++round) {  // reorders compose
+    std::vector<Index> position(static_cast<std::size_t>(p.nonzeros()));
+    std::iota(position.begin(), position.end(), 0);
+    std::shuffle(position.begin(), position.end(), rng);
+    const auto rows_before = p.rows(), cols_before = p.cols();
+    p.reorder(position);
+    for (std::size_t k = 0; k < position.size(); ++k) {
+      const auto at = static_cast<std::size_t>(position[k]);
+      EXPECT_EQ(p.rows()[at], rows_before[k]);
+      EXPECT_EQ(p.cols()[at], cols_before[k]);
+    }
+    for (Index r = 0; r < 30; ++r)
+      for (Index c = 0; c < 20; ++c) {
+        const Index k = p.find(r, c);
+        if (unique.count({r, c}) == 0) {
+          EXPECT_EQ(k, -1) << r << "," << c;
+        } else {
+          ASSERT_GE(k, 0) << r << "," << c;
+          EXPECT_EQ(p.rows()[static_cast<std::size_t>(k)], r);
+          EXPECT_EQ(p.cols()[static_cast<std::size_t>(k)], c);
+        }
+      }
+  }
+  EXPECT_EQ(p.find(-1, 0), -1);
+  EXPECT_EQ(p.find(30, 0), -1);
+}
+
+TEST(Pattern, ReorderRejectsWhatIsNotAPermutation) {
+  Pattern p(2, 2, {{0, 0}, {0, 1}, {1, 1}});
+  EXPECT_THROW(p.reorder({0, 1}), tide::SizeError);
+  EXPECT_THROW(p.reorder({0, 1, 1}), tide::Error);
+  EXPECT_THROW(p.reorder({0, 1, 3}), tide::Error);
+  EXPECT_THROW(p.reorder({0, -1, 2}), tide::Error);
+  EXPECT_EQ(p.find(1, 1), 2);  // unchanged by the rejected calls
+}
+
+TEST(ScatterMap, SplitAndStorageOrderGiveTheSameSums) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int n_terms = 1 + trial % 17, slots = 9;
+    const Index n_targets = 1 + static_cast<Index>(trial) * 3;
+    const auto terms = random_terms(rng, n_terms, n_targets, slots);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::vector<std::vector<double>> locals(terms.size(), std::vector<double>(slots));
+    for (auto& l : locals)
+      for (double& v : l) v = unit(rng);
+    std::vector<double> base(static_cast<std::size_t>(n_targets));
+    for (double& b : base) b = trial % 2 == 0 && unit(rng) < 0 ? 0.0 : unit(rng);  // some zeros
+    const std::vector<double> expected = reference(terms, locals, base);
+
+    // apply() onto the base.
+    ScatterMap plain = build(terms);
+    std::vector<double> applied = base;
+    for (int t = 0; t < n_terms; ++t) plain.apply(t, locals[t].data(), applied.data());
+    for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(applied[k], expected[k], 1e-12);
+
+    // split + assign: every written entry is overwritten, whatever it held.
+    ScatterMap split = build(terms);
+    std::vector<unsigned char> written(base.size(), 0);
+    split.split_first_writes(written, base.data());
+    std::vector<double> assigned(base.size(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t k = 0; k < base.size(); ++k)
+      if (!written[k]) assigned[k] = base[k];
+    for (int t = 0; t < n_terms; ++t) split.assign(t, locals[t].data(), base.data(), assigned.data());
+    for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(assigned[k], expected[k], 1e-12);
+
+    // Storage in the order of the first writes: every term is contiguous, same sums.
+    std::vector<Index> order;
+    split.first_write_order(order);
+    for (Index k = 0; k < n_targets; ++k)
+      if (!written[static_cast<std::size_t>(k)]) order.push_back(k);
+    ASSERT_EQ(order.size(), base.size());
+    std::vector<Index> position(order.size());
+    std::vector<double> stored_base(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      position[static_cast<std::size_t>(order[i])] = static_cast<Index>(i);
+      stored_base[i] = base[static_cast<std::size_t>(order[i])];
+    }
+    split.remap_targets(position);
+    EXPECT_EQ(split.contiguous_terms(), n_terms);
+    std::vector<double> stored(base.size(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t k = 0; k < base.size(); ++k)
+      if (!written[static_cast<std::size_t>(order[k])]) stored[k] = stored_base[k];
+    for (int t = 0; t < n_terms; ++t)
+      split.assign(t, locals[t].data(), stored_base.data(), stored.data());
+    for (std::size_t i = 0; i < order.size(); ++i)
+      EXPECT_NEAR(stored[i], expected[static_cast<std::size_t>(order[i])], 1e-12) << "entry " << i;
+  }
+}
+
+TEST(ScatterMap, ScatteredFirstWritesAreNotTakenForContiguous) {
+  ScatterMap map;
+  map.begin_term();
+  map.add(0, 4, 1.0);
+  map.add(1, 2, 1.0);  // first writes 4, 2: not consecutive
+  map.begin_term();
+  map.add(0, 5, 1.0);
+  map.add(1, 6, 1.0);  // 5, 6: consecutive
+  map.finish();
+  std::vector<unsigned char> written(7, 0);
+  map.split_first_writes(written);
+  EXPECT_EQ(map.contiguous_terms(), 1);
+  std::vector<double> out(7, -1.0);
+  const double local[2] = {2.0, 3.0};
+  map.assign(0, local, nullptr, out.data());
+  map.assign(1, local, nullptr, out.data());
+  EXPECT_EQ(out, (std::vector<double>{-1, -1, 3, -1, 2, 2, 3}));
+  std::vector<Index> order;
+  map.first_write_order(order);
+  EXPECT_EQ(order, (std::vector<Index>{4, 2, 5, 6}));
+  EXPECT_THROW(map.remap_targets({0, 1, 2}), tide::BoundsError);
+}
+
+TEST(ScatterMap, StorageOrderNeedsTheSplitFirst) {
+  ScatterMap map;
+  map.begin_term();
+  map.add(0, 0, 1.0);
+  map.finish();
+  std::vector<Index> order;
+  EXPECT_THROW(map.first_write_order(order), tide::Error);
+}
+
+}  // namespace
