@@ -362,6 +362,8 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
         state.counters["node_width"] = c.nlp.W;
         state.counters["jac_colours"] = c.nlp.jacobian_colours();
         state.counters["jac_seed_width"] = c.nlp.jacobian_seed_width();
+        // Nodes whose block is one contiguous range of the values (storage order): all.
+        state.counters["jac_contiguous_nodes"] = c.nlp.jacobian_contiguous_nodes();
       } else {
         timed(state, n_nodes, c.nlp.hessian_nonzeros(), [&] {
           c.nlp.hessian_values(c.x, c.sigma, c.lambda, c.hess);

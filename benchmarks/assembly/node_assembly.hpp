@@ -7,7 +7,8 @@
 /// Layer: benchmarks (uses tide/nlp, tide/sparse, tide/ad). A baseline computes the dense
 /// local block of a node with its own AD (or finite differences) and scatters it with
 /// these maps, exactly as tide scatters its dual-number blocks (tide::sparse::ScatterMap,
-/// one fused multiply-add per entry), so that the timings differ only in how the local
+/// one fused multiply-add per entry, into tide's storage order where each node's first
+/// writes are one contiguous range), so that the timings differ only in how the local
 /// blocks are obtained.
 ///
 /// Scope: problems with a fixed horizon, no static parameters, no boundary constraints and
@@ -158,8 +159,12 @@ class NodeAssembly {
   /// the node blocks, in node order, each entry written once as constant + first contribution
   /// (ScatterMap::assign, as tide does).
   void jacobian_begin(std::span<double> values) const {
-    for (const auto& [k, c] : jac_constant_only_) values[k] = c;  // as tide
+    // As tide: the entries no node writes are the tail of tide's storage order, one copy.
+    std::copy(jacobian_constant_.begin() + jac_constant_tail_, jacobian_constant_.end(),
+              values.begin() + jac_constant_tail_);
   }
+  /// Nodes whose first writes fill one contiguous range of the values (as in tide, all).
+  int contiguous_nodes() const { return jac_nodes_.contiguous_terms(); }
   /// Scatters node ci's dense block local[o * W + a] = d out_o / d z_a (call for every node,
   /// in order, after jacobian_begin).
   void scatter_jacobian(int ci, const double* local, std::span<double> values) const {
@@ -259,9 +264,12 @@ class NodeAssembly {
         hw(static_cast<std::size_t>(H.nonzeros()), 0);
     jac_nodes_.split_first_writes(jw, jacobian_constant_.data());  // as tide: base read only where nonzero
     hess_nodes_.split_first_writes(hw);
-    for (tide::Index k = 0; k < J.nonzeros(); ++k)
-      if (!jw[static_cast<std::size_t>(k)])
-        jac_constant_only_.emplace_back(k, jacobian_constant_[static_cast<std::size_t>(k)]);
+    jac_constant_tail_ = J.nonzeros();
+    for (tide::Index k = J.nonzeros(); k > 0 && !jw[static_cast<std::size_t>(k - 1)]; --k)
+      jac_constant_tail_ = k - 1;
+    for (tide::Index k = 0; k < jac_constant_tail_; ++k)
+      TIDE_CHECK(jw[static_cast<std::size_t>(k)], tide::Error,
+                 "bench: an entry no node writes lies outside the tail of tide's storage order");
     for (tide::Index k = 0; k < H.nonzeros(); ++k)
       if (!hw[static_cast<std::size_t>(k)]) hess_unwritten_.push_back(k);
   }
@@ -277,7 +285,7 @@ class NodeAssembly {
   std::vector<std::pair<int, int>> hess_pairs_;
   std::bitset<W> hess_inputs_;
   std::vector<double> jacobian_constant_;
-  std::vector<std::pair<tide::Index, double>> jac_constant_only_;
+  tide::Index jac_constant_tail_ = 0;  // entries from here on: the constant only
   std::vector<tide::Index> hess_unwritten_;
   tide::sparse::ScatterMap jac_nodes_, hess_nodes_;
 };

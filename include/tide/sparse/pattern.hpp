@@ -7,7 +7,6 @@
 #pragma once
 
 #include <algorithm>
-#include <string>
 #include <utility>
 #include <vector>
 
@@ -64,13 +63,13 @@ class Pattern {
   void reorder(const std::vector<Index>& new_position) {
     const auto n = rows_.size();
     TIDE_CHECK(new_position.size() == n, SizeError,
-               "Pattern::reorder: " + std::to_string(new_position.size()) +
-                   " positions given for " + std::to_string(n) + " nonzeros");
+               "Pattern::reorder: " << new_position.size() << " positions given for " << n
+                                     << " nonzeros");
     std::vector<unsigned char> taken(n, 0);
     for (Index p : new_position) {
       TIDE_CHECK(p >= 0 && static_cast<std::size_t>(p) < n && !taken[static_cast<std::size_t>(p)],
-                 Error, "Pattern::reorder: the positions are not a permutation (position " +
-                            std::to_string(p) + ")");
+                 Error, "Pattern::reorder: the positions are not a permutation (position "
+                            << p << ")");
       taken[static_cast<std::size_t>(p)] = 1;
     }
     if (position_.empty()) {  // first reorder: keep the sorted columns for find()

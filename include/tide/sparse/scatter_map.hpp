@@ -13,7 +13,6 @@
 #pragma once
 
 #include <algorithm>
-#include <string>
 #include <vector>
 
 #include "tide/core/error.hpp"
@@ -91,8 +90,8 @@ class ScatterMap {
   void remap_targets(const std::vector<Index>& new_position) {
     for (Index& target : targets_) {
       TIDE_CHECK(target >= 0 && static_cast<std::size_t>(target) < new_position.size(),
-                 BoundsError, "ScatterMap::remap_targets: target " + std::to_string(target) +
-                                  " has no new position");
+                 BoundsError, "ScatterMap::remap_targets: target " << target
+                                                                      << " has no new position");
       target = new_position[static_cast<std::size_t>(target)];
     }
     find_contiguous_first_writes();
