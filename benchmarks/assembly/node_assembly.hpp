@@ -168,7 +168,7 @@ class NodeAssembly {
   /// Scatters node ci's dense block local[o * W + a] = d out_o / d z_a (call for every node,
   /// in order, after jacobian_begin).
   void scatter_jacobian(int ci, const double* local, std::span<double> values) const {
-    jac_nodes_.assign(ci, local, jacobian_constant_.data(), values.data());
+    jac_nodes_.assign(ci, local, values.data());
   }
   void hessian_begin(std::span<double> values) const {
     for (tide::Index k : hess_unwritten_) values[k] = 0.0;
@@ -176,7 +176,7 @@ class NodeAssembly {
   /// Scatters node ci's lower triangle local[a * W + b] (a >= b) of the Lagrangian block (call
   /// for every node, in order, after hessian_begin).
   void scatter_hessian(int ci, const double* local, std::span<double> values) const {
-    hess_nodes_.assign(ci, local, nullptr, values.data());
+    hess_nodes_.assign(ci, local, values.data());
   }
 
  private:

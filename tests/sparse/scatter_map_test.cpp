@@ -136,7 +136,7 @@ TEST(ScatterMap, SplitAndStorageOrderGiveTheSameSums) {
     std::vector<double> assigned(base.size(), std::numeric_limits<double>::quiet_NaN());
     for (std::size_t k = 0; k < base.size(); ++k)
       if (!written[k]) assigned[k] = base[k];
-    for (int t = 0; t < n_terms; ++t) split.assign(t, locals[t].data(), base.data(), assigned.data());
+    for (int t = 0; t < n_terms; ++t) split.assign(t, locals[t].data(), assigned.data());
     for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(assigned[k], expected[k], 1e-12);
 
     // Storage in the order of the first writes: every term is contiguous, same sums.
@@ -157,7 +157,7 @@ TEST(ScatterMap, SplitAndStorageOrderGiveTheSameSums) {
     for (std::size_t k = 0; k < base.size(); ++k)
       if (!written[static_cast<std::size_t>(order[k])]) stored[k] = stored_base[k];
     for (int t = 0; t < n_terms; ++t)
-      split.assign(t, locals[t].data(), stored_base.data(), stored.data());
+      split.assign(t, locals[t].data(), stored.data());
     for (std::size_t i = 0; i < order.size(); ++i)
       EXPECT_NEAR(stored[i], expected[static_cast<std::size_t>(order[i])], 1e-12) << "entry " << i;
   }
@@ -177,8 +177,8 @@ TEST(ScatterMap, ScatteredFirstWritesAreNotTakenForContiguous) {
   EXPECT_EQ(map.contiguous_terms(), 1);
   std::vector<double> out(7, -1.0);
   const double local[2] = {2.0, 3.0};
-  map.assign(0, local, nullptr, out.data());
-  map.assign(1, local, nullptr, out.data());
+  map.assign(0, local, out.data());
+  map.assign(1, local, out.data());
   EXPECT_EQ(out, (std::vector<double>{-1, -1, 3, -1, 2, 2, 3}));
   std::vector<Index> order;
   map.first_write_order(order);

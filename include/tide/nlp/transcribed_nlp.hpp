@@ -205,7 +205,7 @@ class TranscribedNlp {
       boundary_constraints<JetB>(zb.data(), bout.data());
       for (int o = 0; o < nb; ++o)
         for (int a = 0; a < Wb; ++a) blocal[o * Wb + a] = bout[o].v[a];
-      jac_boundary_.assign(0, blocal.data(), jacobian_constant_.data(), values.data());
+      jac_boundary_.assign(0, blocal.data(), values.data());
     }
   }
 
@@ -243,7 +243,7 @@ class TranscribedNlp {
       if constexpr (has_terminal_cost) {
         if (sigma_u != 0) add_scaled(phi, sigma_u, boundary_cost<Jet2B>(zb.data()));
       }
-      hess_boundary_.assign(0, phi.hess.data(), nullptr, values.data());
+      hess_boundary_.assign(0, phi.hess.data(), values.data());
     }
   }
 
@@ -401,7 +401,7 @@ class TranscribedNlp {
       node_constraints_loaded<J>(tau_[ci], out.data(), vars);
       for (int o = 0; o < nout; ++o)
         for (int c = 0; c < Pw; ++c) local[o * Pw + c] = out[o].v[c];
-      jac_nodes_.assign(ci, local.data(), jacobian_constant_.data(), values);
+      jac_nodes_.assign(ci, local.data(), values);
     }
   }
 
@@ -427,7 +427,7 @@ class TranscribedNlp {
       if constexpr (has_running_cost) {
         if (sigma_u != 0) add_scaled(phi, sigma_u * weights_[ci], node_cost_loaded<H>(tau_[ci], vars));
       }
-      hess_nodes_.assign(ci, phi.hess.data(), nullptr, values);
+      hess_nodes_.assign(ci, phi.hess.data(), values);
     }
   }
 
@@ -485,7 +485,7 @@ class TranscribedNlp {
       } else {
         local.fill(0.0);
       }
-      hess_nodes_.assign(ci, local.data(), nullptr, values);
+      hess_nodes_.assign(ci, local.data(), values);
     }
   }
 

@@ -6,7 +6,8 @@
 /// Layer: sparse (uses core). Applying a map is one fused multiply-add per
 /// entry and allocates nothing. `split_first_writes` + `assign` let an evaluation
 /// write each global entry once instead of clearing (or copying a constant part into)
-/// the whole output first and adding to it. When the owner stores the global entries in
+/// the whole output first and adding to it; the map keeps the nonzero constants its first
+/// writes add, in one compact stream. When the owner stores the global entries in
 /// the order of the first writes (`first_write_order`, then `remap_targets`), each term's
 /// first writes fill one contiguous range: assign() then streams through it without
 /// reading the targets.
@@ -46,12 +47,15 @@ class ScatterMap {
   /// targets in `written` (one flag per global entry). Order of application inside a term
   /// does not change the sums; `apply` stays valid.
   ///
-  /// With `base` (the constant part that assign() will be given), the first writes whose
-  /// base is nonzero come first: assign() reads base only for them (the others store
-  /// coefficient * local), which saves streaming the whole base array through the cache.
+  /// With `base` (the constant part of the global entries), the first writes whose base is
+  /// nonzero come first and the map keeps their constants, in entry order, in one compact
+  /// stream: assign() adds them (the other first writes store coefficient * local) without
+  /// reading the base array, whose nonzeros would be scattered over the whole output.
   void split_first_writes(std::vector<unsigned char>& written, const double* base = nullptr) {
     firsts_.assign(offsets_.empty() ? 0 : offsets_.size() - 1, 0);
     based_.assign(firsts_.size(), 0);
+    base_offset_.assign(firsts_.size() + 1, 0);
+    bases_.clear();
     std::vector<Index> based, unbased, rest;
     for (std::size_t t = 0; t + 1 < offsets_.size(); ++t) {
       based.clear();
@@ -61,13 +65,15 @@ class ScatterMap {
         unsigned char& w = written[static_cast<std::size_t>(targets_[k])];
         if (!w) {
           w = 1;
-          (base == nullptr || base[targets_[k]] != 0.0 ? based : unbased).push_back(k);
+          (base != nullptr && base[targets_[k]] != 0.0 ? based : unbased).push_back(k);
         } else {
           rest.push_back(k);
         }
       }
       based_[t] = static_cast<Index>(based.size());
       firsts_[t] = static_cast<Index>(based.size() + unbased.size());
+      for (Index k : based) bases_.push_back(base[targets_[k]]);
+      base_offset_[t + 1] = static_cast<Index>(bases_.size());
       based.insert(based.end(), unbased.begin(), unbased.end());
       based.insert(based.end(), rest.begin(), rest.end());
       permute_term(t, based);
@@ -98,28 +104,28 @@ class ScatterMap {
   }
 
   /// After split_first_writes: global[target] = base[target] + coefficient * local[source] for
-  /// the first writes of term i (base == nullptr: 0 + ...; entries split off as having a zero
-  /// base: coefficient * local), += for its other entries.
-  void assign(int term, const double* local, const double* base, double* global) const {
+  /// the first writes of term i (base: the constants given to split_first_writes, kept by the
+  /// map; the first writes with a zero base store coefficient * local), += for its other
+  /// entries.
+  void assign(int term, const double* local, double* global) const {
     const auto t = static_cast<std::size_t>(term);
     const Index begin = offsets_[t], mid = begin + firsts_[t], end = offsets_[t + 1];
-    const Index based_end = base != nullptr ? begin + based_[t] : begin;
+    const Index n_based = based_[t], n_first = firsts_[t];
     const int* source = sources_.data();
     const Index* target = targets_.data();
     const double* coefficient = coefficients_.data();
+    const double* base = bases_.data() + base_offset_[t];
+    const int* s = source + begin;
+    const double* c = coefficient + begin;
     if (const Index first = first_target_[t]; first >= 0) {
       // The first writes fill global[first ...] in entry order: no target reads.
-      const int* s = source + begin;
-      const double* c = coefficient + begin;
       double* out = global + first;
-      const Index n_based = based_end - begin, n_first = mid - begin;
-      for (Index j = 0; j < n_based; ++j) out[j] = base[first + j] + c[j] * local[s[j]];
+      for (Index j = 0; j < n_based; ++j) out[j] = base[j] + c[j] * local[s[j]];
       for (Index j = n_based; j < n_first; ++j) out[j] = c[j] * local[s[j]];
     } else {
-      for (Index k = begin; k < based_end; ++k)
-        global[target[k]] = base[target[k]] + coefficient[k] * local[source[k]];
-      for (Index k = based_end; k < mid; ++k)
-        global[target[k]] = coefficient[k] * local[source[k]];
+      const Index* g = target + begin;
+      for (Index j = 0; j < n_based; ++j) global[g[j]] = base[j] + c[j] * local[s[j]];
+      for (Index j = n_based; j < n_first; ++j) global[g[j]] = c[j] * local[s[j]];
     }
     for (Index k = mid; k < end; ++k) global[target[k]] += coefficient[k] * local[source[k]];
   }
@@ -172,7 +178,9 @@ class ScatterMap {
   std::vector<double> coefficients_;
   std::vector<Index> offsets_;
   std::vector<Index> firsts_;        // per term: number of first writes (split_first_writes)
-  std::vector<Index> based_;         // per term: first writes that read the base (the leading ones)
+  std::vector<Index> based_;         // per term: first writes with a nonzero base (the leading ones)
+  std::vector<double> bases_;        // their base constants, term after term, in entry order
+  std::vector<Index> base_offset_;   // per term: where its constants start in bases_
   std::vector<Index> first_target_;  // per term: target of the first first write if contiguous
 };
 
