@@ -475,9 +475,18 @@ void register_problem(int max_nodes = 100000) {
       auto add = [&](Impl impl, What w) {
         const std::string name = std::string(problem_name<P>()) + "/" + to_string(m) + "/" + impl_name(impl) +
                                  "/" + what_name(w) + "/" + std::to_string(nodes);
-        benchmark::RegisterBenchmark(name.c_str(), bench_eval<P>, m, nodes, impl, w)
-            ->Unit(benchmark::kMicrosecond)
-            ->MinTime(min_time);
+        auto* b = benchmark::RegisterBenchmark(name.c_str(), bench_eval<P>, m, nodes, impl, w)
+                      ->Unit(benchmark::kMicrosecond)
+                      ->MinTime(min_time);
+        // Setup is timed warm, as a co-design loop rebuilds NLPs: one untimed build first, so
+        // that a single timed call (10^5 nodes) does not pay the kernel's first touch of every
+        // page alone (docs/benchmarks.md, "Setup, cold and warm").
+        if (w == What::Setup) b->MinWarmUpTime(0.01);
+        // tide's own rows, the denominators of every ratio and the ns/nnz of the flatness
+        // target, are the median of 3 repetitions: robust to a slow phase of the machine in
+        // one of them (the one-call setups at 10^5 nodes excepted: 5 s each).
+        const bool tide_row = impl == Impl::Tide || impl == Impl::TideSymDual2 || impl == Impl::TideTaped;
+        if (tide_row && !(w == What::Setup && nodes >= 100000)) b->Repetitions(3);
       };
       add(Impl::Tide, What::Setup);
       add(Impl::Tide, What::G);

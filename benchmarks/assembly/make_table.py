@@ -18,17 +18,19 @@ TO_US = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}
 
 
 def load(path):
+    """Rows by benchmark name: the median of the repetitions where a benchmark was repeated,
+    its single run otherwise."""
     with open(path) as f:
         data = json.load(f)
-    has_aggregates = any(b.get("run_type") == "aggregate" for b in data["benchmarks"])
+    repeated = {b["run_name"] for b in data["benchmarks"] if b.get("run_type") == "aggregate"}
     rows = {}
     for b in data["benchmarks"]:
-        if has_aggregates:
+        name = b.get("run_name", b["name"])
+        if name in repeated:
             if b.get("run_type") != "aggregate" or b.get("aggregate_name") != "median":
                 continue
-            name = b["run_name"]
-        else:
-            name = b.get("run_name", b["name"])
+        elif b.get("run_type") == "aggregate":
+            continue
         if b.get("error_occurred"):
             rows[name.split("/min_time")[0]] = {"error": b.get("error_message", "error")}
             continue
