@@ -17,8 +17,11 @@
 /// Layer: benchmarks. Run through scripts/run-benchmarks.sh.
 #include <benchmark/benchmark.h>
 
+#include <malloc.h>
+
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <exception>
 #include <memory>
 #include <random>
@@ -504,6 +507,13 @@ void register_problem(int max_nodes = 100000) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the process (no mmap for big blocks, no trimming): glibc maps every
+  // block above 32 MB afresh and unmaps it on free, so without this each setup at 10^5 nodes
+  // paid the kernel's first touch of ~0.5 GB again, which on this virtual machine costs more
+  // than the setup itself; the warm-up build then serves the timed one as a co-design loop's
+  // earlier builds would (docs/benchmarks.md, "Setup, cold and warm").
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
   register_problem<bench::CartPole>();
   register_problem<bench::Quadrotor>();
 #ifdef TIDE_BENCH_WITH_FOWT
