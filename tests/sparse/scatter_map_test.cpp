@@ -183,7 +183,12 @@ TEST(ScatterMap, ScatteredFirstWritesAreNotTakenForContiguous) {
   std::vector<Index> order;
   map.first_write_order(order);
   EXPECT_EQ(order, (std::vector<Index>{4, 2, 5, 6}));
-  EXPECT_THROW(map.remap_targets({0, 1, 2}), tide::BoundsError);
+  EXPECT_THROW(map.remap_targets({4, 3, 2, 1, 0}), tide::BoundsError);  // no place for 5, 6
+  // The rejected call renamed nothing: the same writes as before.
+  std::vector<double> again(7, -1.0);
+  map.assign(0, local, again.data());
+  map.assign(1, local, again.data());
+  EXPECT_EQ(again, out);
 }
 
 TEST(ScatterMap, StorageOrderNeedsTheSplitFirst) {

@@ -94,12 +94,11 @@ class ScatterMap {
   /// Renames every target: target -> new_position[target] (after the global entries have
   /// been reordered, e.g. by Pattern::reorder with the same permutation).
   void remap_targets(const std::vector<Index>& new_position) {
-    for (Index& target : targets_) {
+    for (Index target : targets_)  // all checked before any is renamed
       TIDE_CHECK(target >= 0 && static_cast<std::size_t>(target) < new_position.size(),
                  BoundsError, "ScatterMap::remap_targets: target " << target
                                                                       << " has no new position");
-      target = new_position[static_cast<std::size_t>(target)];
-    }
+    for (Index& target : targets_) target = new_position[static_cast<std::size_t>(target)];
     find_contiguous_first_writes();
   }
 
