@@ -21,8 +21,8 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <limits>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <random>
 #include <span>

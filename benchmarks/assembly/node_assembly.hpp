@@ -262,7 +262,7 @@ class NodeAssembly {
     hess_nodes_.finish();
     std::vector<unsigned char> jw(static_cast<std::size_t>(J.nonzeros()), 0),
         hw(static_cast<std::size_t>(H.nonzeros()), 0);
-    jac_nodes_.split_first_writes(jw, jacobian_constant_.data());  // as tide: base read only where nonzero
+    jac_nodes_.split_first_writes(jw, jacobian_constant_.data());  // as tide: keeps the nonzero constants
     hess_nodes_.split_first_writes(hw);
     jac_constant_tail_ = J.nonzeros();
     for (tide::Index k = J.nonzeros(); k > 0 && !jw[static_cast<std::size_t>(k - 1)]; --k)

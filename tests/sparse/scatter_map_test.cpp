@@ -107,6 +107,9 @@ TEST(Pattern, ReorderRejectsWhatIsNotAPermutation) {
   EXPECT_THROW(p.reorder({0, 1, 3}), tide::Error);
   EXPECT_THROW(p.reorder({0, -1, 2}), tide::Error);
   EXPECT_EQ(p.find(1, 1), 2);  // unchanged by the rejected calls
+  EXPECT_EQ(tide::sparse::positions_of({2, 0, 1}), (std::vector<Index>{1, 2, 0}));
+  EXPECT_THROW(tide::sparse::positions_of({0, 0, 1}), tide::Error);
+  EXPECT_THROW(tide::sparse::positions_of({0, 3, 1}), tide::Error);
 }
 
 TEST(ScatterMap, SplitAndStorageOrderGiveTheSameSums) {
@@ -145,10 +148,10 @@ TEST(ScatterMap, SplitAndStorageOrderGiveTheSameSums) {
     for (Index k = 0; k < n_targets; ++k)
       if (!written[static_cast<std::size_t>(k)]) order.push_back(k);
     ASSERT_EQ(order.size(), base.size());
-    std::vector<Index> position(order.size());
+    const std::vector<Index> position = tide::sparse::positions_of(order);
     std::vector<double> stored_base(order.size());
     for (std::size_t i = 0; i < order.size(); ++i) {
-      position[static_cast<std::size_t>(order[i])] = static_cast<Index>(i);
+      ASSERT_EQ(position[static_cast<std::size_t>(order[i])], static_cast<Index>(i));
       stored_base[i] = base[static_cast<std::size_t>(order[i])];
     }
     split.remap_targets(position);

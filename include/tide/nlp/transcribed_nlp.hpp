@@ -1060,12 +1060,10 @@ class TranscribedNlp {
       jac_constant_tail_ = static_cast<Index>(order.size());
       for (Index k = 0; k < jacobian_.nonzeros(); ++k)
         if (!written[static_cast<std::size_t>(k)]) order.push_back(k);
-      std::vector<Index> position(order.size());
+      const std::vector<Index> position = sparse::positions_of(order);
       std::vector<double> constant(order.size());
-      for (std::size_t i = 0; i < order.size(); ++i) {
-        position[static_cast<std::size_t>(order[i])] = static_cast<Index>(i);
+      for (std::size_t i = 0; i < order.size(); ++i)
         constant[i] = jacobian_constant_[static_cast<std::size_t>(order[i])];
-      }
       jacobian_.reorder(position);
       jacobian_constant_ = std::move(constant);
       jac_nodes_.remap_targets(position);

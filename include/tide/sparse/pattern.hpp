@@ -95,4 +95,20 @@ class Pattern {
   std::vector<Index> csr_cols_, position_;
 };
 
+/// The inverse of a permutation given as a storage order, order[new index] = old index:
+/// position[old index] = new index, the argument of Pattern::reorder and
+/// ScatterMap::remap_targets. order must be a permutation of 0 .. order.size()-1.
+inline std::vector<Index> positions_of(const std::vector<Index>& order) {
+  std::vector<Index> position(order.size(), -1);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const Index k = order[i];
+    TIDE_CHECK(k >= 0 && static_cast<std::size_t>(k) < order.size() &&
+                   position[static_cast<std::size_t>(k)] < 0,
+               Error, "positions_of: the order is not a permutation (index " << k << " at " << i
+                                                                              << ")");
+    position[static_cast<std::size_t>(k)] = static_cast<Index>(i);
+  }
+  return position;
+}
+
 }  // namespace tide::sparse
