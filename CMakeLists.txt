@@ -23,6 +23,13 @@ target_include_directories(tide INTERFACE
 target_compile_features(tide INTERFACE cxx_std_20)
 target_link_libraries(tide INTERFACE Eigen3::Eigen)
 set_target_properties(tide PROPERTIES EXPORT_NAME tide)
+# glibc's vector math library (part of libc6, nothing to install): node-batched duals
+# (ad/pack.hpp) take sin, cos, exp and log of four lanes from it in builds targeting AVX2.
+find_library(TIDE_LIBMVEC mvec)
+if(TIDE_LIBMVEC)
+  target_compile_definitions(tide INTERFACE TIDE_HAVE_LIBMVEC=1)
+  target_link_libraries(tide INTERFACE mvec)
+endif()
 
 # --- tide::ipopt: the Ipopt adapter ------------------------------------------
 if(TIDE_WITH_IPOPT)

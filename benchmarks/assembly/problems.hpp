@@ -26,6 +26,7 @@ using tide::Vec;
 struct CartPole {
   static constexpr int nx = 4, nu = 1;
   static constexpr bool fixed_horizon = true;
+  static constexpr bool batch_nodes = true;
   static constexpr const char* name = "cartpole";
   double m1 = 1.0, m2 = 0.3, l = 0.5, g = 9.81, d = 1.0, horizon = 2.0, u_max = 20.0;
 
@@ -81,6 +82,7 @@ struct CartPole {
 struct Quadrotor {
   static constexpr int nx = 12, nu = 4;
   static constexpr bool fixed_horizon = true;
+  static constexpr bool batch_nodes = true;
   static constexpr const char* name = "quadrotor";
   double m = 0.5, g = 9.81, arm = 0.17, drag = 0.1, yaw_coeff = 0.016;
   double jx = 2.32e-3, jy = 2.32e-3, jz = 4.0e-3, horizon = 5.0;

@@ -24,6 +24,7 @@
 #include <utility>
 
 #include <tide/ad/chunks.hpp>
+#include <tide/ad/pack.hpp>
 #include <tide/core/error.hpp>
 
 namespace tide::ad {
@@ -62,16 +63,20 @@ inline constexpr NoInitTag no_init{};
 /// @tparam N number of derivative directions (compile-time width), N >= 0.
 template <class T, int N>
 struct Dual {
-  static_assert(std::is_floating_point_v<T> || detail::IsDual<T>::value,
-                "Dual<T, N>: T must be a floating-point type (double) or a Dual (for nesting, "
-                "e.g. Dual<Dual<double, N>, N>); integers and other types are not supported");
+  static_assert(std::is_floating_point_v<T> || detail::IsDual<T>::value ||
+                    std::is_same_v<T, Pack4>,
+                "Dual<T, N>: T must be a floating-point type (double), a Dual (for nesting, "
+                "e.g. Dual<Dual<double, N>, N>) or Pack4 (four nodes at once); integers and "
+                "other types are not supported");
   static_assert(N >= 0, "Dual<T, N>: the width N (number of derivative directions) must be >= 0");
 
   using value_type = T;
   static constexpr int width = N;
   /// Wide duals of doubles (N >= 8) are copied and seeded in whole 32-byte chunks (see the copy
-  /// constructor); narrow ones stay trivially copyable.
-  static constexpr bool vector_copy = std::is_same_v<T, double> && N >= 8;
+  /// constructor); narrow ones stay trivially copyable. Duals of Pack4 are copied pack by pack
+  /// (an implicit copy of these large structs becomes a call to memcpy).
+  static constexpr bool vector_copy =
+      (std::is_same_v<T, double> && N >= 8) || std::is_same_v<T, Pack4>;
 
   T a;                 ///< value
   std::array<T, N> v;  ///< derivatives, v[i] = d/dz_i
@@ -97,7 +102,7 @@ struct Dual {
     }
     // Whole chunks rather than zeros and then a single 1 (detail::unit_doubles): a later
     // vector load of this dual is forwarded from the stores.
-    if constexpr (vector_copy) {
+    if constexpr (vector_copy && std::is_same_v<T, double>) {
       if (!std::is_constant_evaluated()) {
         detail::unit_doubles<N>(v.data(), i);
         return;
@@ -139,6 +144,7 @@ struct Dual {
         return;
       }
     }
+#pragma GCC unroll 32
     for (int i = 0; i < N; ++i) v[i] = o.v[i];
   }
 
@@ -400,7 +406,8 @@ struct Dual {
  private:
   static constexpr Dual add_scalar(const Dual& x, const T& s) {
     Dual r(x.a + s, detail::no_init);
-    r.v = x.v;
+    if constexpr (vector_copy) r.copy_derivatives(x);
+    else r.v = x.v;
     return r;
   }
   static constexpr Dual scalar_minus(const T& s, const Dual& x) {

@@ -27,8 +27,10 @@
 #pragma once
 
 #include <array>
+#include <algorithm>
 #include <bitset>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <limits>
 #include <random>
@@ -58,6 +60,8 @@ enum class NodeHessian {
 template <class P>
 class TranscribedNlp {
   static_assert(ocp::check_problem<P>());
+  template <class T>
+  struct NodeVars;
 
  public:
   static constexpr int nx = P::nx, nu = P::nu, np = ocp::np_of<P>, nc = ocp::nc_of<P>,
@@ -67,6 +71,8 @@ class TranscribedNlp {
   static constexpr int nout = nx + nc;          ///< constraint outputs of a node term
   static constexpr bool has_running_cost = ocp::HasRunningCostFor<P, double>;
   static constexpr bool has_terminal_cost = ocp::HasTerminalCostFor<P, double>;
+  /// Jacobian blocks evaluated four nodes per pass (the problem declares batch_nodes).
+  static constexpr bool batches_nodes = ocp::batch_nodes_of<P>;
   using Method = transcription::Method;
   using Mesh = transcription::Mesh;
 
@@ -389,19 +395,69 @@ class TranscribedNlp {
   /// from local[o * Pw + colour(a)].
   template <int Pw>
   void jacobian_nodes(const double* x, double* values) const {
+    if constexpr (batches_nodes) {
+      jacobian_nodes_batched<Pw>(x, values);
+    } else {
+      NodeVars<ad::Dual<double, Pw>> vars;
+      for (int ci = 0; ci < collocation_count(); ++ci) jacobian_node<Pw>(x, ci, vars, values);
+    }
+  }
+  /// The Jacobian block of node ci alone (vars: scratch kept across the nodes of a call).
+  template <int Pw>
+  void jacobian_node(const double* x, int ci, NodeVars<ad::Dual<double, Pw>>& vars,
+                     double* values) const {
     using J = ad::Dual<double, Pw>;
     std::array<J, nout> out;
     std::array<double, nout * Pw> local;
-    NodeVars<J> vars;
-    const auto seed = [this](double v, int a) {
+    load_node_vars(x, ci, vars, [this](double v, int a) {
       return jac_colour_[a] >= 0 ? J(v, jac_colour_[a]) : J(v);
-    };
-    for (int ci = 0; ci < collocation_count(); ++ci) {
-      load_node_vars(x, ci, vars, seed);
-      node_constraints_loaded<J>(tau_[ci], out.data(), vars);
+    });
+    node_constraints_loaded<J>(tau_[ci], out.data(), vars);
+    for (int o = 0; o < nout; ++o)
+      for (int c = 0; c < Pw; ++c) local[o * Pw + c] = out[o].v[c];
+    jac_nodes_.assign(ci, local.data(), values);
+  }
+
+  /// Node Jacobian blocks four nodes per pass with Dual<Pack4, Pw> (P::batch_nodes, see
+  /// docs/math/node-batching.md): lane l holds node first + l. The tangent seeds are the same
+  /// at every node, so they are written once per call and each batch loads values only; the
+  /// scatter map reads lane l of the interleaved tangents (stride 4). The last batch repeats
+  /// its last node in the unused lanes and scatters the used ones. A batch whose nodes take
+  /// different branches of the model (ad::DivergentLanes) is evaluated node by node.
+  template <int Pw>
+  void jacobian_nodes_batched(const double* x, double* values) const {
+    using J = ad::Dual<ad::Pack4, Pw>;
+    constexpr int lanes = 4;
+    std::array<J, nout> out;
+    alignas(32) std::array<double, nout * Pw * lanes> local;
+    NodeVars<J> vars;
+    for_each_node_input(vars, [this](int a, J& z) {
+      z = jac_colour_[a] >= 0 ? J(ad::Pack4(0.0), jac_colour_[a]) : J(ad::Pack4(0.0));
+    });
+    if constexpr (nt == 0) {
+      vars.t0 = J(t0_fixed_);
+      vars.tf = J(tf_fixed_);
+    }
+    const int count = collocation_count();
+    for (int first = 0; first < count; first += lanes) {
+      const int used = std::min(lanes, count - first);
+      const auto node = [&](int l) { return first + std::min(l, used - 1); };
+      for_each_node_input(vars, [&](int a, J& z) {
+        for (int l = 0; l < lanes; ++l) z.a.set(l, node_input(x, node(l), a));
+      });
+      const ad::Pack4 tau(tau_[node(0)], tau_[node(1)], tau_[node(2)], tau_[node(3)]);
+      try {
+        node_constraints_loaded<J>(tau, out.data(), vars);
+      } catch (const ad::DivergentLanes&) {
+        NodeVars<ad::Dual<double, Pw>> one;
+        for (int l = 0; l < used; ++l) jacobian_node<Pw>(x, first + l, one, values);
+        continue;
+      }
       for (int o = 0; o < nout; ++o)
-        for (int c = 0; c < Pw; ++c) local[o * Pw + c] = out[o].v[c];
-      jac_nodes_.assign(ci, local.data(), values);
+        for (int c = 0; c < Pw; ++c)
+          std::memcpy(&local[(o * Pw + c) * lanes], &out[o].v[c].x, sizeof(ad::Pack4));
+      for (int l = 0; l < used; ++l)
+        jac_nodes_.template assign<lanes>(first + l, local.data() + l, values);
     }
   }
 
@@ -528,6 +584,22 @@ class TranscribedNlp {
     split_node(z, v.x, v.u, v.p, v.t0, v.tf);
     node_constraints_loaded(tau, out, v);
   }
+  /// Input a of node ci's term z_i: its variable's value, or the fixed t0 / tf.
+  double node_input(const double* x, int ci, int a) const {
+    const Index j = node_globals_[ci][a];
+    return j >= 0 ? x[j] : (a == W - 1 ? tf_fixed_ : t0_fixed_);
+  }
+  /// f(a, input a of v) for every input a of a node term (the times only when free).
+  template <class T, class F>
+  static void for_each_node_input(NodeVars<T>& v, const F& f) {
+    for (int k = 0; k < nx; ++k) f(k, v.x(k));
+    for (int k = 0; k < nu; ++k) f(nx + k, v.u(k));
+    for (int k = 0; k < np; ++k) f(nx + nu + k, v.p(k));
+    if constexpr (nt == 2) {
+      f(nx + nu + np, v.t0);
+      f(W - 1, v.tf);
+    }
+  }
   /// Node ci's inputs straight into v: input a is seed(value, a) (no z array in between).
   template <class T, class Seed>
   void load_node_vars(const double* x, int ci, NodeVars<T>& v, const Seed& seed) const {
@@ -544,9 +616,10 @@ class TranscribedNlp {
       v.tf = T(tf_fixed_);
     }
   }
-  /// node_constraints with v's inputs already loaded.
-  template <class T>
-  void node_constraints_loaded(double tau, T* out, NodeVars<T>& v) const {
+  /// node_constraints with v's inputs already loaded (tau: a double, or a Pack4 of four
+  /// nodes' collocation points).
+  template <class T, class Tau = double>
+  void node_constraints_loaded(const Tau& tau, T* out, NodeVars<T>& v) const {
     const T dt = v.tf - v.t0;
     const T t = v.t0 + tau * dt;
     problem_.template dynamics<T>(v.x, v.u, v.p, t, v.xdot);

@@ -9,6 +9,8 @@
 ///   static constexpr int nx = 3, nu = 1;        // required: states, controls
 ///   static constexpr int np = 0, nc = 0, nb = 0; // optional: parameters, path, boundary
 ///   static constexpr bool fixed_horizon = true;  // optional: t0, tf never free (narrower derivatives)
+///   static constexpr bool batch_nodes = true;    // optional: Jacobian of four nodes per pass,
+///                                                // Dual<Pack4, N> (docs/math/node-batching.md)
 ///   template <class T> void dynamics(const Vec<T, nx>& x, const Vec<T, nu>& u,
 ///                                    const Vec<T, np>& p, const T& t, Vec<T, nx>& xdot) const;
 ///   template <class T> T running_cost(x, u, p, t) const;                        // optional
@@ -36,6 +38,9 @@ template <class P> concept declares_nb = requires { { P::nb } -> std::convertibl
 template <class P> concept declares_fixed_horizon = requires {
   { P::fixed_horizon } -> std::convertible_to<bool>;
 };
+template <class P> concept declares_batch_nodes = requires {
+  { P::batch_nodes } -> std::convertible_to<bool>;
+};
 }  // namespace detail
 
 /// Number of static parameters of P (0 unless P declares np).
@@ -53,6 +58,12 @@ template <class P> inline constexpr int nb_of = [] {
 /// Whether P promises that t0 and tf are fixed (then derivatives leave the times out).
 template <class P> inline constexpr bool fixed_horizon_of = [] {
   if constexpr (detail::declares_fixed_horizon<P>) return bool(P::fixed_horizon); else return false;
+}();
+/// Whether P's model functions may be evaluated at four nodes at once with Dual<Pack4, N>
+/// (its code compiles with that scalar: arithmetic, <cmath> functions, comparisons; no
+/// value() and no lookups indexed by a value). Off unless P declares batch_nodes = true.
+template <class P> inline constexpr bool batch_nodes_of = [] {
+  if constexpr (detail::declares_batch_nodes<P>) return bool(P::batch_nodes); else return false;
 }();
 /// Number of time variables a node function of P depends on (0 or 2).
 template <class P> inline constexpr int nt_of = fixed_horizon_of<P> ? 0 : 2;

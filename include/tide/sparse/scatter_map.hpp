@@ -105,8 +105,11 @@ class ScatterMap {
   /// After split_first_writes: global[target] = base[target] + coefficient * local[source] for
   /// the first writes of term i (base: the constants given to split_first_writes, kept by the
   /// map; the first writes with a zero base store coefficient * local), += for its other
-  /// entries.
+  /// entries. Stride: local[source] is read at local[Stride * source] (a node of a batch of
+  /// Stride nodes, its lanes interleaved: pass the batch's array offset by the lane).
+  template <int Stride = 1>
   void assign(int term, const double* local, double* global) const {
+    static_assert(Stride >= 1, "ScatterMap::assign: the stride must be >= 1");
     const auto t = static_cast<std::size_t>(term);
     const Index begin = offsets_[t], mid = begin + firsts_[t], end = offsets_[t + 1];
     const Index n_based = based_[t], n_first = firsts_[t];
@@ -119,14 +122,14 @@ class ScatterMap {
     if (const Index first = first_target_[t]; first >= 0) {
       // The first writes fill global[first ...] in entry order: no target reads.
       double* out = global + first;
-      for (Index j = 0; j < n_based; ++j) out[j] = base[j] + c[j] * local[s[j]];
-      for (Index j = n_based; j < n_first; ++j) out[j] = c[j] * local[s[j]];
+      for (Index j = 0; j < n_based; ++j) out[j] = base[j] + c[j] * local[Stride * s[j]];
+      for (Index j = n_based; j < n_first; ++j) out[j] = c[j] * local[Stride * s[j]];
     } else {
       const Index* g = target + begin;
-      for (Index j = 0; j < n_based; ++j) global[g[j]] = base[j] + c[j] * local[s[j]];
-      for (Index j = n_based; j < n_first; ++j) global[g[j]] = c[j] * local[s[j]];
+      for (Index j = 0; j < n_based; ++j) global[g[j]] = base[j] + c[j] * local[Stride * s[j]];
+      for (Index j = n_based; j < n_first; ++j) global[g[j]] = c[j] * local[Stride * s[j]];
     }
-    for (Index k = mid; k < end; ++k) global[target[k]] += coefficient[k] * local[source[k]];
+    for (Index k = mid; k < end; ++k) global[target[k]] += coefficient[k] * local[Stride * source[k]];
   }
 
   Index size() const { return static_cast<Index>(sources_.size()); }

@@ -1,0 +1,149 @@
+/// @file node_batching_test.cpp
+/// @brief Tests of the node-batched Jacobian (P::batch_nodes, Dual<Pack4, N>, four nodes per
+///        pass): the same problem evaluated with and without batching gives the same Jacobian,
+///        for every transcription, node counts that leave a partial last batch, free times,
+///        parameters, path constraints and scales; a model whose nodes take different branches
+///        falls back to node-by-node evaluation and gets each node's own branch.
+///
+/// Oracle: the unbatched Jacobian (Dual<double, N> node by node), itself checked against
+/// central differences by derivative_battery_test.cpp; the branching model is also checked
+/// against central differences here. Tolerance 1e-13 relative: glibc's vector sin, cos, exp
+/// and log (used by Pack4 in AVX2 builds) are within 4 ulp of the scalar ones, and a Jacobian
+/// entry passes through a few dozen operations.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "benchmarks/assembly/problems.hpp"
+#include "examples/classic/problems.hpp"
+#include "support/test_problems.hpp"
+#include "tide/nlp/derivative_check.hpp"
+#include "tide/nlp/transcribed_nlp.hpp"
+
+namespace {
+
+using tide::Method;
+using tide::Mesh;
+
+constexpr double kRelativeTolerance = 1e-13;
+
+template <class P>
+struct Batched : P {
+  static constexpr bool batch_nodes = true;
+};
+template <class P>
+struct Unbatched : P {
+  static constexpr bool batch_nodes = false;
+};
+
+template <class Nlp>
+std::vector<double> perturbed_point(const Nlp& nlp, unsigned seed) {
+  std::vector<double> x(static_cast<std::size_t>(nlp.variables()));
+  nlp.initial_point(std::span<double>(x));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (auto& v : x) v += 0.2 * unit(rng);
+  if (nlp.layout().t0() >= 0) x[nlp.layout().t0()] = -0.1 / nlp.variable_scale(nlp.layout().t0());
+  if (nlp.layout().tf() >= 0) x[nlp.layout().tf()] = 1.7 / nlp.variable_scale(nlp.layout().tf());
+  return x;
+}
+
+template <class Nlp>
+std::vector<double> jacobian(Nlp& nlp, const std::vector<double>& x) {
+  std::vector<double> values(static_cast<std::size_t>(nlp.jacobian_nonzeros()));
+  nlp.jacobian_values(x, values);
+  return values;
+}
+
+template <class P>
+void expect_batched_equals_unbatched(const P& problem, Method method, const Mesh& mesh) {
+  SCOPED_TRACE(tide::transcription::to_string(method));
+  const Batched<P> batched_problem{problem};
+  const Unbatched<P> unbatched_problem{problem};
+  tide::nlp::TranscribedNlp<Batched<P>> batched(batched_problem, method, mesh, problem.guess());
+  tide::nlp::TranscribedNlp<Unbatched<P>> unbatched(unbatched_problem, method, mesh,
+                                                    problem.guess());
+  static_assert(decltype(batched)::batches_nodes && !decltype(unbatched)::batches_nodes);
+  ASSERT_EQ(batched.jacobian_nonzeros(), unbatched.jacobian_nonzeros());
+  ASSERT_NE(batched.collocation_count() % 4, 0) << "the mesh should leave a partial last batch";
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const std::vector<double> x = perturbed_point(batched, seed);
+    const std::vector<double> a = jacobian(batched, x), b = jacobian(unbatched, x);
+    for (std::size_t k = 0; k < a.size(); ++k)
+      EXPECT_NEAR(a[k], b[k], kRelativeTolerance * std::max(1.0, std::abs(b[k]))) << "entry " << k;
+  }
+}
+
+template <class P>
+void expect_all_methods(const P& problem) {
+  expect_batched_equals_unbatched(problem, Method::Trapezoidal, Mesh::uniform(6));
+  expect_batched_equals_unbatched(problem, Method::HermiteSimpson, Mesh::uniform(3));
+  expect_batched_equals_unbatched(problem, Method::Radau,
+                                  Mesh::from_fractions({0.2, 0.5, 0.3}, {3, 2, 4}));
+}
+
+TEST(NodeBatching, KitchenSinkFreeTimesParametersPathAndScales) {
+  expect_all_methods(tide::testing::KitchenSink{});
+}
+TEST(NodeBatching, Brachistochrone) { expect_all_methods(classic::Brachistochrone{}); }
+TEST(NodeBatching, MinimumTimeDoubleIntegrator) {
+  expect_all_methods(classic::MinimumTimeDoubleIntegrator{});
+}
+TEST(NodeBatching, CartPole) { expect_all_methods(bench::CartPole{}); }
+TEST(NodeBatching, Quadrotor) { expect_all_methods(bench::Quadrotor{}); }
+
+/// x' = (x2^2 if x1 > 0, else -3 x2), x2' = u: the branch depends on the node's state.
+struct Branching {
+  static constexpr int nx = 2, nu = 1;
+  static constexpr bool fixed_horizon = true;
+  template <class T>
+  void dynamics(const tide::Vec<T, 2>& x, const tide::Vec<T, 1>& u, const tide::Vec<T, 0>&,
+                const T&, tide::Vec<T, 2>& xdot) const {
+    if (x(0) > 0.0) {
+      xdot(0) = x(1) * x(1);
+    } else {
+      xdot(0) = -3.0 * x(1);
+    }
+    xdot(1) = u(0);
+  }
+  tide::ocp::Bounds<Branching> bounds() const {
+    tide::ocp::Bounds<Branching> b;
+    b.fix_times(0.0, 1.0);
+    return b;
+  }
+  tide::ocp::Guess guess() const {
+    // x1 changes sign every few nodes, so batches of four nodes diverge.
+    return tide::ocp::Guess::from_function(
+        [](double t, tide::VectorXd& x, tide::VectorXd& u) {
+          x << std::cos(40.0 * t), 0.5 + t;
+          u << 1.0 - t;
+        },
+        0.0, 1.0);
+  }
+};
+
+TEST(NodeBatching, DivergentBranchesFallBackNodeByNode) {
+  expect_all_methods(Branching{});
+  // And against central differences (the fallback's values are the model's, not a lane mix).
+  const Batched<Branching> problem{};
+  tide::nlp::TranscribedNlp<Batched<Branching>> nlp(problem, Method::Trapezoidal,
+                                                    Mesh::uniform(9), problem.guess());
+  std::vector<double> x(static_cast<std::size_t>(nlp.variables()));
+  nlp.initial_point(std::span<double>(x));
+  int positive = 0, negative = 0;
+  for (int ci = 0; ci < nlp.collocation_count(); ++ci)
+    (x[static_cast<std::size_t>(nlp.layout().x(ci))] > 0 ? positive : negative) += 1;
+  ASSERT_GT(positive, 0);
+  ASSERT_GT(negative, 0);
+  tide::VectorXd xv = Eigen::Map<tide::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+  const tide::VectorXd lambda = tide::VectorXd::Ones(nlp.constraints());
+  const auto report = tide::nlp::check_derivatives(nlp, xv, 1.0, lambda);
+  EXPECT_LT(report.jacobian_max_error, 1e-6);  // central differences, as the battery
+  EXPECT_EQ(report.jacobian_outside_structure, 0);
+}
+
+}  // namespace
