@@ -367,6 +367,10 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
         state.counters["jac_seed_width"] = c.nlp.jacobian_seed_width();
         // Nodes whose block is one contiguous range of the values (storage order): all.
         state.counters["jac_contiguous_nodes"] = c.nlp.jacobian_contiguous_nodes();
+        // Nodes whose scatter reads an earlier node's identical map (uniform mesh: interior).
+        state.counters["jac_shared_nodes"] = c.nlp.jacobian_shared_nodes();
+        // Nodes evaluated four per pass (Dual<Pack4, P>, the problem's batch_nodes).
+        state.counters["jac_batched"] = decltype(c.nlp)::batches_nodes ? 1 : 0;
       } else {
         timed(state, n_nodes, c.nlp.hessian_nonzeros(), [&] {
           c.nlp.hessian_values(c.x, c.sigma, c.lambda, c.hess);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -164,6 +165,38 @@ TEST(ScatterMap, SplitAndStorageOrderGiveTheSameSums) {
     for (std::size_t i = 0; i < order.size(); ++i)
       EXPECT_NEAR(stored[i], expected[static_cast<std::size_t>(order[i])], 1e-12) << "entry " << i;
   }
+}
+
+// Terms alike up to where they write (a uniform mesh's interior nodes) read one term's
+// entries; a term that differs in one coefficient bit, or in an accumulation offset, does not.
+TEST(ScatterMap, IdenticalTermsShareEntriesAndGiveTheSameSums) {
+  const int n = 9;
+  std::vector<std::vector<Entry>> terms(n);
+  for (int t = 0; t < n; ++t) {
+    auto& term = terms[static_cast<std::size_t>(t)];
+    term.push_back({0, 2 * t, 0.5});
+    term.push_back({1, 2 * t + 1, -1.0});
+    if (t >= 1) term.push_back({2, 2 * t - 1, 2.0});  // adds to the previous term's entry
+  }
+  terms[5][1].coefficient = std::nextafter(-1.0, 0.0);  // one bit apart: its own entries
+  terms[7][2].target = 2 * 7 - 2;                       // another accumulation offset
+  std::vector<double> base(2 * n, 0.0);
+  base[4] = 1.5;  // a constant in a first write of term 2 only
+  ScatterMap map = build(terms);
+  std::vector<unsigned char> written(base.size(), 0);
+  map.split_first_writes(written, base.data());
+  EXPECT_EQ(map.contiguous_terms(), n);
+  // Term 0 (no accumulation), 2 (a constant), 5 and 7 have their own; 1, 3, 4, 6, 8 alike.
+  EXPECT_EQ(map.shared_terms(), 4);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<std::vector<double>> locals(terms.size(), std::vector<double>(3));
+  for (auto& l : locals)
+    for (double& v : l) v = unit(rng);
+  const std::vector<double> expected = reference(terms, locals, base);
+  std::vector<double> out(base.size(), std::numeric_limits<double>::quiet_NaN());
+  for (int t = 0; t < n; ++t) map.assign(t, locals[static_cast<std::size_t>(t)].data(), out.data());
+  for (std::size_t k = 0; k < out.size(); ++k) EXPECT_DOUBLE_EQ(out[k], expected[k]) << "entry " << k;
 }
 
 TEST(ScatterMap, ScatteredFirstWritesAreNotTakenForContiguous) {

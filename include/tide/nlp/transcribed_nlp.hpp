@@ -272,6 +272,9 @@ class TranscribedNlp {
   /// Nodes whose Jacobian block fills one contiguous range of the values (all of them, by the
   /// storage order; fewer would mean the scatter reads targets again).
   int jacobian_contiguous_nodes() const { return jac_nodes_.contiguous_terms(); }
+  /// Nodes whose Jacobian scatter reads an earlier node's identical map (ScatterMap::
+  /// shared_terms): all interior nodes of a uniform mesh.
+  int jacobian_shared_nodes() const { return jac_nodes_.shared_terms(); }
   /// Width P of the Dual<double, P> that evaluates the node Jacobian blocks (>= colours).
   int jacobian_seed_width() const { return jac_width_; }
   /// Node inputs that appear in a nonzero second derivative of the node terms.

@@ -10,10 +10,14 @@
 /// writes add, in one compact stream. When the owner stores the global entries in
 /// the order of the first writes (`first_write_order`, then `remap_targets`), each term's
 /// first writes fill one contiguous range: assign() then streams through it without
-/// reading the targets.
+/// reading the targets, and a term whose entries equal an earlier term's (the interior
+/// nodes of a uniform mesh) reads that term's entries, which stay in cache.
 #pragma once
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "tide/core/error.hpp"
@@ -111,12 +115,15 @@ class ScatterMap {
   void assign(int term, const double* local, double* global) const {
     static_assert(Stride >= 1, "ScatterMap::assign: the stride must be >= 1");
     const auto t = static_cast<std::size_t>(term);
-    const Index begin = offsets_[t], mid = begin + firsts_[t], end = offsets_[t + 1];
-    const Index n_based = based_[t], n_first = firsts_[t];
+    // Entries of the term t shares them with (itself unless an earlier term has the same
+    // sources, coefficients and constants: share_identical_terms), written at t's own place.
+    const auto d = static_cast<std::size_t>(data_term_[t]);
+    const Index begin = offsets_[d], mid = begin + firsts_[d], end = offsets_[d + 1];
+    const Index n_based = based_[d], n_first = firsts_[d];
     const int* source = sources_.data();
     const Index* target = targets_.data();
     const double* coefficient = coefficients_.data();
-    const double* base = bases_.data() + base_offset_[t];
+    const double* base = bases_.data() + base_offset_[d];
     const int* s = source + begin;
     const double* c = coefficient + begin;
     if (const Index first = first_target_[t]; first >= 0) {
@@ -129,7 +136,9 @@ class ScatterMap {
       for (Index j = 0; j < n_based; ++j) global[g[j]] = base[j] + c[j] * local[Stride * s[j]];
       for (Index j = n_based; j < n_first; ++j) global[g[j]] = c[j] * local[Stride * s[j]];
     }
-    for (Index k = mid; k < end; ++k) global[target[k]] += coefficient[k] * local[Stride * source[k]];
+    const Index shift = target_shift_[t];
+    for (Index k = mid; k < end; ++k)
+      global[target[k] + shift] += coefficient[k] * local[Stride * source[k]];
   }
 
   Index size() const { return static_cast<Index>(sources_.size()); }
@@ -139,6 +148,13 @@ class ScatterMap {
   int contiguous_terms() const {
     return static_cast<int>(std::count_if(first_target_.begin(), first_target_.end(),
                                           [](Index f) { return f >= 0; }));
+  }
+  /// Terms whose assign() reads the entries of an earlier, identical term (see
+  /// share_identical_terms); 0 before split_first_writes.
+  int shared_terms() const {
+    int shared = 0;
+    for (std::size_t t = 0; t < data_term_.size(); ++t) shared += data_term_[t] != int(t);
+    return shared;
   }
 
  private:
@@ -161,7 +177,10 @@ class ScatterMap {
   /// consecutive targets (0 when it has none), -1 otherwise (or before split_first_writes).
   void find_contiguous_first_writes() {
     first_target_.assign(offsets_.empty() ? 0 : offsets_.size() - 1, -1);
-    if (firsts_.size() != first_target_.size()) return;
+    if (firsts_.size() != first_target_.size()) {
+      share_identical_terms();  // none: not split yet
+      return;
+    }
     for (std::size_t t = 0; t < firsts_.size(); ++t) {
       const Index begin = offsets_[t], n = firsts_[t];
       if (n == 0) {  // nothing to write first: trivially contiguous
@@ -173,6 +192,72 @@ class ScatterMap {
         consecutive = targets_[begin + j] == targets_[begin] + j;
       if (consecutive) first_target_[t] = targets_[begin];
     }
+    share_identical_terms();
+  }
+
+  /// Lets assign() of a contiguous term read the entries of an earlier contiguous term with
+  /// the same entries up to where they are written: the same sources, coefficients and
+  /// constants, and accumulation targets at the same offsets from the first first write.
+  /// On a uniform mesh the interior nodes' maps are all alike, so an evaluation reads one
+  /// node's map from cache instead of streaming every node's (sources, coefficients and
+  /// constants: 12 to 20 bytes per entry, against the 8 it writes). Matching is exact
+  /// (bit for bit), so the values do not change.
+  void share_identical_terms() {
+    const std::size_t terms = first_target_.size();
+    data_term_.resize(terms);
+    target_shift_.assign(terms, 0);
+    for (std::size_t t = 0; t < terms; ++t) data_term_[t] = static_cast<int>(t);
+    if (firsts_.size() != terms) return;
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> by_hash;
+    for (std::size_t t = 0; t < terms; ++t) {
+      if (first_target_[t] < 0) continue;
+      const std::uint64_t h = term_hash(t);
+      std::vector<std::size_t>& candidates = by_hash[h];
+      bool found = false;
+      for (std::size_t r : candidates) {
+        if (same_entries(r, t)) {
+          data_term_[t] = static_cast<int>(r);
+          target_shift_[t] = first_target_[t] - first_target_[r];
+          found = true;
+          break;
+        }
+      }
+      if (!found) candidates.push_back(t);
+    }
+  }
+
+  /// Hash of what share_identical_terms compares.
+  std::uint64_t term_hash(std::size_t t) const {
+    std::uint64_t h = 1469598103934665603ull;
+    const auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
+    mix(static_cast<std::uint64_t>(offsets_[t + 1] - offsets_[t]));
+    mix(static_cast<std::uint64_t>(firsts_[t]));
+    mix(static_cast<std::uint64_t>(based_[t]));
+    for (Index k = offsets_[t]; k < offsets_[t + 1]; ++k) {
+      mix(static_cast<std::uint64_t>(sources_[k]));
+      mix(std::bit_cast<std::uint64_t>(coefficients_[k]));
+    }
+    return h;
+  }
+  /// Terms r and t (both contiguous) have the same entries up to where they are written.
+  bool same_entries(std::size_t r, std::size_t t) const {
+    const Index n = offsets_[r + 1] - offsets_[r];
+    if (n != offsets_[t + 1] - offsets_[t] || firsts_[r] != firsts_[t] || based_[r] != based_[t])
+      return false;
+    const Index br = offsets_[r], bt = offsets_[t];
+    for (Index j = 0; j < n; ++j) {
+      if (sources_[br + j] != sources_[bt + j]) return false;
+      if (std::bit_cast<std::uint64_t>(coefficients_[br + j]) !=
+          std::bit_cast<std::uint64_t>(coefficients_[bt + j]))
+        return false;
+    }
+    for (Index j = 0; j < based_[r]; ++j)
+      if (std::bit_cast<std::uint64_t>(bases_[base_offset_[r] + j]) !=
+          std::bit_cast<std::uint64_t>(bases_[base_offset_[t] + j]))
+        return false;
+    for (Index j = firsts_[r]; j < n; ++j)
+      if (targets_[br + j] - first_target_[r] != targets_[bt + j] - first_target_[t]) return false;
+    return true;
   }
 
   std::vector<int> sources_;
@@ -184,6 +269,8 @@ class ScatterMap {
   std::vector<double> bases_;        // their base constants, term after term, in entry order
   std::vector<Index> base_offset_;   // per term: where its constants start in bases_
   std::vector<Index> first_target_;  // per term: target of the first first write if contiguous
+  std::vector<int> data_term_;       // per term: the term whose entries assign() reads
+  std::vector<Index> target_shift_;  // per term: its accumulation targets minus data_term_'s
 };
 
 }  // namespace tide::sparse
