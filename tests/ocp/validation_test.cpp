@@ -163,4 +163,19 @@ TEST(Mesh, UniformMeshesOfManyIntervalsAreValid) {
     EXPECT_NEAR(m.length(k - 1), 1.0 / k, 1e-15);
   }
 }
+// A uniform mesh's intervals are alike bit for bit (so are the transcription weights of its
+// interior nodes), and each length matches its breakpoints up to rounding.
+TEST(Mesh, UniformIntervalsHaveIdenticalLengths) {
+  for (int k : {3, 7, 1000}) {
+    const auto m = tide::Mesh::uniform(k, 3);
+    for (int j = 0; j < k; ++j) {
+      EXPECT_EQ(m.length(j), m.length(0)) << "interval " << j << " of " << k;
+      EXPECT_NEAR(m.breakpoint(j + 1) - m.breakpoint(j), m.length(j), 4e-16);
+    }
+  }
+  // Given fractions are kept as the lengths.
+  const auto f = tide::Mesh::from_fractions({0.25, 0.5, 0.25}, {2});
+  EXPECT_EQ(f.length(1), 0.5);
+  EXPECT_THROW(tide::Mesh::uniform(4, 0), tide::MeshError);
+}
 }  // namespace

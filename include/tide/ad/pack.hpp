@@ -121,6 +121,12 @@ struct Pack4 {
   friend PackMask operator>=(const Pack4& a, const Pack4& b) { return {a.x >= b.x}; }
 };
 
+/// The four lanes to p[0..3] in one 32-byte store (p: 8-byte aligned).
+inline void store(const Pack4& a, double* p) {
+  typedef double Unaligned __attribute__((vector_size(32), aligned(8)));
+  *reinterpret_cast<Unaligned*>(p) = a.x;
+}
+
 // ---- math of a Pack4, lane by lane ----------------------------------------------------------
 // The scalar function of <cmath> in each lane (glibc's vector versions for sin, cos, exp and
 // log where available), so that dual_math.hpp's chain rules apply unchanged.

@@ -422,11 +422,12 @@ class TranscribedNlp {
   }
 
   /// Node Jacobian blocks four nodes per pass with Dual<Pack4, Pw> (P::batch_nodes, see
-  /// docs/math/node-batching.md): lane l holds node first + l. The tangent seeds are the same
-  /// at every node, so they are written once per call and each batch loads values only; the
-  /// scatter map reads lane l of the interleaved tangents (stride 4). The last batch repeats
-  /// its last node in the unused lanes and scatters the used ones. A batch whose nodes take
-  /// different branches of the model (ad::DivergentLanes) is evaluated node by node.
+  /// docs/math/node-batching.md): lane l of batch b holds node jac_batches_[b][l] (see
+  /// plan_jacobian_batches). The tangent seeds are the same at every node, so they are written
+  /// once per call and each batch loads values only. A batch of four nodes with one shared
+  /// scatter map is scattered four lanes at a time (ScatterMap::assign4), any other lane by
+  /// lane (stride 4); a partial batch repeats its last node in the unused lanes. A batch whose
+  /// nodes take different branches of the model (ad::DivergentLanes) is evaluated node by node.
   template <int Pw>
   void jacobian_nodes_batched(const double* x, double* values) const {
     using J = ad::Dual<ad::Pack4, Pw>;
@@ -441,10 +442,11 @@ class TranscribedNlp {
       vars.t0 = J(t0_fixed_);
       vars.tf = J(tf_fixed_);
     }
-    const int count = collocation_count();
-    for (int first = 0; first < count; first += lanes) {
-      const int used = std::min(lanes, count - first);
-      const auto node = [&](int l) { return first + std::min(l, used - 1); };
+    for (const std::array<int, lanes>& batch : jac_batches_) {
+      // Unused lanes (-1) repeat the last used node.
+      int used = lanes;
+      while (batch[static_cast<std::size_t>(used - 1)] < 0) --used;
+      const auto node = [&](int l) { return batch[static_cast<std::size_t>(std::min(l, used - 1))]; };
       for_each_node_input(vars, [&](int a, J& z) {
         for (int l = 0; l < lanes; ++l) z.a.set(l, node_input(x, node(l), a));
       });
@@ -453,14 +455,48 @@ class TranscribedNlp {
         node_constraints_loaded<J>(tau, out.data(), vars);
       } catch (const ad::DivergentLanes&) {
         NodeVars<ad::Dual<double, Pw>> one;
-        for (int l = 0; l < used; ++l) jacobian_node<Pw>(x, first + l, one, values);
+        for (int l = 0; l < used; ++l) jacobian_node<Pw>(x, node(l), one, values);
         continue;
       }
       for (int o = 0; o < nout; ++o)
-        for (int c = 0; c < Pw; ++c)
-          std::memcpy(&local[(o * Pw + c) * lanes], &out[o].v[c].x, sizeof(ad::Pack4));
+        for (int c = 0; c < Pw; ++c) ad::store(out[o].v[c], &local[(o * Pw + c) * lanes]);
+      if (used == lanes && jac_nodes_.assign4(batch, local.data(), values)) continue;
       for (int l = 0; l < used; ++l)
-        jac_nodes_.template assign<lanes>(first + l, local.data() + l, values);
+        jac_nodes_.template assign<lanes>(node(l), local.data() + l, values);
+    }
+  }
+
+  /// The batches of jacobian_nodes_batched. When no Jacobian entry is written by two nodes
+  /// (ScatterMap::terms_independent: no free times or parameters shared by the nodes), nodes
+  /// are grouped by their scatter map: four nodes sharing one map (a uniform mesh's interior
+  /// nodes of one kind: Hermite-Simpson's nodes or midpoints, Radau's nodes at one position
+  /// in their interval) form a batch, in order of appearance; the rest, and every node when
+  /// entries are shared (the order of the first writes then matters), in consecutive groups.
+  void plan_jacobian_batches() {
+    jac_batches_.clear();
+    const int count = collocation_count();
+    std::vector<int> rest;
+    if (jac_nodes_.terms_independent()) {
+      std::vector<std::vector<int>> pending(static_cast<std::size_t>(count));
+      for (int ci = 0; ci < count; ++ci) {
+        std::vector<int>& group = pending[static_cast<std::size_t>(jac_nodes_.data_term(ci))];
+        group.push_back(ci);
+        if (group.size() == 4) {
+          jac_batches_.push_back({group[0], group[1], group[2], group[3]});
+          group.clear();
+        }
+      }
+      for (int ci = 0; ci < count; ++ci) {  // leftovers, in node order
+        const auto& group = pending[static_cast<std::size_t>(jac_nodes_.data_term(ci))];
+        if (std::find(group.begin(), group.end(), ci) != group.end()) rest.push_back(ci);
+      }
+    } else {
+      for (int ci = 0; ci < count; ++ci) rest.push_back(ci);
+    }
+    for (std::size_t i = 0; i < rest.size(); i += 4) {
+      std::array<int, 4> batch{-1, -1, -1, -1};
+      for (std::size_t l = 0; l < 4 && i + l < rest.size(); ++l) batch[l] = rest[i + l];
+      jac_batches_.push_back(batch);
     }
   }
 
@@ -1145,6 +1181,7 @@ class TranscribedNlp {
       jac_nodes_.remap_targets(position);
       jac_boundary_.remap_targets(position);
     }
+    if constexpr (batches_nodes) plan_jacobian_batches();
 
     // Gradient of the objective (dense vector; entries scaled by s_z / s_f).
     for (int ci = 0; ci < collocation_count(); ++ci) {
@@ -1296,6 +1333,7 @@ class TranscribedNlp {
   // Entries from here on are written by no block: they take their constant (one copy).
   Index jac_constant_tail_ = 0;
   std::vector<Index> hess_unwritten_;     // Hessian entries no block writes (kept at 0)
+  std::vector<std::array<int, 4>> jac_batches_;  // lanes' nodes (-1: unused) of the batched Jacobian
   sparse::ScatterMap jac_nodes_, jac_boundary_, grad_nodes_, grad_boundary_, hess_nodes_,
       hess_boundary_;
 };

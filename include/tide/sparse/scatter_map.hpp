@@ -15,6 +15,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <unordered_map>
@@ -24,6 +25,33 @@
 #include "tide/core/types.hpp"
 
 namespace tide::sparse {
+
+namespace detail {
+/// rows[l] = (a[l], b[l], c[l], d[l]): a 4 x 4 transpose of doubles in registers.
+template <class V4>
+inline void transpose4(const V4& a, const V4& b, const V4& c, const V4& d, V4 rows[4]) {
+#if defined(__clang__)
+  const V4 t0 = __builtin_shufflevector(a, b, 0, 4, 2, 6);  // a0 b0 a2 b2
+  const V4 t1 = __builtin_shufflevector(a, b, 1, 5, 3, 7);  // a1 b1 a3 b3
+  const V4 t2 = __builtin_shufflevector(c, d, 0, 4, 2, 6);  // c0 d0 c2 d2
+  const V4 t3 = __builtin_shufflevector(c, d, 1, 5, 3, 7);  // c1 d1 c3 d3
+  rows[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+  rows[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+  rows[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+  rows[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+#else
+  typedef long long I4 __attribute__((vector_size(32)));
+  const V4 t0 = __builtin_shuffle(a, b, I4{0, 4, 2, 6});
+  const V4 t1 = __builtin_shuffle(a, b, I4{1, 5, 3, 7});
+  const V4 t2 = __builtin_shuffle(c, d, I4{0, 4, 2, 6});
+  const V4 t3 = __builtin_shuffle(c, d, I4{1, 5, 3, 7});
+  rows[0] = __builtin_shuffle(t0, t2, I4{0, 1, 4, 5});
+  rows[1] = __builtin_shuffle(t1, t3, I4{0, 1, 4, 5});
+  rows[2] = __builtin_shuffle(t0, t2, I4{2, 3, 6, 7});
+  rows[3] = __builtin_shuffle(t1, t3, I4{2, 3, 6, 7});
+#endif
+}
+}  // namespace detail
 
 /// Scatter entries grouped by term (node): the entries of term i are
 /// k = offsets[i] .. offsets[i+1]-1, each global[target[k]] += coefficient[k] * local[source[k]].
@@ -141,6 +169,59 @@ class ScatterMap {
       global[target[k] + shift] += coefficient[k] * local[Stride * source[k]];
   }
 
+  /// assign() of the four terms terms[0..3] from interleaved lanes (entry source of terms[l]
+  /// at local4[4 * source + l]), when the four are contiguous and share their entries
+  /// (share_identical_terms: the interior nodes of a uniform mesh). Each entry's four values
+  /// are then one vector load, and four entries of the four terms are transposed in
+  /// registers and stored as four runs, instead of a strided load per value. Returns false,
+  /// having written nothing, when the terms do not qualify (the caller assigns them one by
+  /// one). The terms' accumulations are added after their first writes, lane by lane: the
+  /// same sums as four assign() calls in lane order. local4 must be 32-byte aligned.
+  bool assign4(const std::array<int, 4>& terms, const double* local4, double* global) const {
+    // Vectors of four doubles, and their unaligned form for the loads and stores (one 32-byte
+    // move each: a memcpy may split them into 16-byte halves, which a whole-vector load
+    // cannot be forwarded from).
+    typedef double V4 __attribute__((vector_size(32)));
+    typedef double V4u __attribute__((vector_size(32), aligned(8)));
+    const int d = data_term_[static_cast<std::size_t>(terms[0])];
+    std::size_t term[4];
+    for (std::size_t l = 0; l < 4; ++l) {
+      term[l] = static_cast<std::size_t>(terms[l]);
+      if (data_term_[term[l]] != d || first_target_[term[l]] < 0) return false;
+    }
+    const auto dd = static_cast<std::size_t>(d);
+    const Index begin = offsets_[dd], n_based = based_[dd], n_first = firsts_[dd];
+    const int* s = sources_.data() + begin;
+    const double* c = coefficients_.data() + begin;
+    const double* base = bases_.data() + base_offset_[dd];
+    double* out[4];
+    for (std::size_t l = 0; l < 4; ++l) out[l] = global + first_target_[term[l]];
+    // v = entry j of the four terms, as a vector.
+    const auto load_entry = [&](Index j, V4& v) {
+      v = *reinterpret_cast<const V4u*>(local4 + 4 * s[j]);
+      v = v * c[j] + (j < n_based ? base[j] : 0.0);
+    };
+    Index j = 0;
+    for (; j + 4 <= n_first; j += 4) {
+      V4 entries[4], rows[4];
+      for (int q = 0; q < 4; ++q) load_entry(j + q, entries[q]);
+      detail::transpose4(entries[0], entries[1], entries[2], entries[3], rows);
+      for (int l = 0; l < 4; ++l) *reinterpret_cast<V4u*>(out[l] + j) = rows[l];
+    }
+    for (; j < n_first; ++j) {
+      V4 v;
+      load_entry(j, v);
+      for (int l = 0; l < 4; ++l) out[l][j] = v[l];
+    }
+    const Index mid = begin + n_first, end = offsets_[dd + 1];
+    for (std::size_t l = 0; l < 4; ++l) {
+      const Index shift = target_shift_[term[l]];
+      for (Index k = mid; k < end; ++k)
+        global[targets_[k] + shift] += coefficients_[k] * local4[4 * sources_[k] + l];
+    }
+    return true;
+  }
+
   Index size() const { return static_cast<Index>(sources_.size()); }
   int terms() const { return offsets_.empty() ? 0 : static_cast<int>(offsets_.size()) - 1; }
   /// Terms whose first writes fill one contiguous range of the global entries (assign()
@@ -148,6 +229,21 @@ class ScatterMap {
   int contiguous_terms() const {
     return static_cast<int>(std::count_if(first_target_.begin(), first_target_.end(),
                                           [](Index f) { return f >= 0; }));
+  }
+  /// The term whose entries assign() of term t reads (t itself unless it shares another's).
+  int data_term(int t) const { return data_term_[static_cast<std::size_t>(t)]; }
+  /// True when every term's accumulations add only to entries the term itself writes first
+  /// (no entry is written by two terms): the terms may then be assigned in any order. Needs
+  /// split_first_writes and contiguous terms; false otherwise.
+  bool terms_independent() const {
+    if (firsts_.size() + 1 != offsets_.size()) return false;
+    for (std::size_t t = 0; t < firsts_.size(); ++t) {
+      const Index first = first_target_[t];
+      if (first < 0) return false;
+      for (Index k = offsets_[t] + firsts_[t]; k < offsets_[t + 1]; ++k)
+        if (targets_[k] < first || targets_[k] >= first + firsts_[t]) return false;
+    }
+    return true;
   }
   /// Terms whose assign() reads the entries of an earlier, identical term (see
   /// share_identical_terms); 0 before split_first_writes.

@@ -22,10 +22,17 @@ class Mesh {
   static Mesh uniform(int intervals, int nodes_per_interval = 4) {
     TIDE_CHECK(intervals >= 1, MeshError,
                "mesh: number of intervals is " << intervals << "; expected at least 1");
-    // Breakpoints k/K (not K fractions 1/K, whose sum drifts from 1 by ~K eps).
-    std::vector<double> breakpoints(static_cast<std::size_t>(intervals) + 1);
-    for (int k = 0; k <= intervals; ++k) breakpoints[static_cast<std::size_t>(k)] = double(k) / intervals;
-    return from_breakpoints(breakpoints, std::vector<int>(breakpoints.size() - 1, nodes_per_interval));
+    TIDE_CHECK(nodes_per_interval >= 1, MeshError,
+               "mesh: " << nodes_per_interval
+                        << " nodes per interval; expected at least 1 collocation node");
+    // Breakpoints k/K (not sums of K fractions 1/K, which drift from 1 by ~K eps), and every
+    // length exactly 1/K: the intervals are alike bit for bit, so are the transcription's
+    // weights of every interior node (the scatter maps then share one node's entries).
+    const auto n = static_cast<std::size_t>(intervals);
+    std::vector<double> breakpoints(n + 1);
+    for (std::size_t k = 0; k <= n; ++k) breakpoints[k] = double(k) / intervals;
+    return Mesh(std::move(breakpoints), std::vector<double>(n, 1.0 / intervals),
+                std::vector<int>(n, nodes_per_interval));
   }
 
   /// Intervals of the given relative lengths (positive, summing to 1 within 1e-12)
@@ -54,7 +61,7 @@ class Mesh {
     TIDE_CHECK(std::abs(sum - 1.0) <= tolerance, MeshError,
                "mesh: interval fractions sum to " << sum << "; expected 1 (within " << tolerance << ")");
     breakpoints.back() = 1.0;
-    return Mesh(std::move(breakpoints), std::move(nodes));
+    return Mesh(std::move(breakpoints), fractions, std::move(nodes));
   }
 
   /// Breakpoints 0 = tau_0 < tau_1 < ... < tau_K = 1 and nodes per interval.
@@ -75,7 +82,9 @@ class Mesh {
 
   int intervals() const { return static_cast<int>(nodes_.size()); }
   double breakpoint(int k) const { return breakpoints_[static_cast<std::size_t>(k)]; }
-  double length(int k) const { return breakpoint(k + 1) - breakpoint(k); }
+  /// Length of interval k: the fraction it was given (uniform: 1/K for every interval), equal
+  /// to breakpoint(k + 1) - breakpoint(k) up to rounding.
+  double length(int k) const { return lengths_[static_cast<std::size_t>(k)]; }
   int nodes(int k) const { return nodes_[static_cast<std::size_t>(k)]; }
   const std::vector<double>& breakpoints() const { return breakpoints_; }
   const std::vector<int>& node_counts() const { return nodes_; }
@@ -95,9 +104,10 @@ class Mesh {
   }
 
  private:
-  Mesh(std::vector<double> breakpoints, std::vector<int> nodes)
-      : breakpoints_(std::move(breakpoints)), nodes_(std::move(nodes)) {}
+  Mesh(std::vector<double> breakpoints, std::vector<double> lengths, std::vector<int> nodes)
+      : breakpoints_(std::move(breakpoints)), lengths_(std::move(lengths)), nodes_(std::move(nodes)) {}
   std::vector<double> breakpoints_;
+  std::vector<double> lengths_;
   std::vector<int> nodes_;
 };
 
