@@ -64,8 +64,9 @@ constexpr double kFdJacobianTolerance = 1e-5;
 constexpr double kFdHessianTolerance = 1e-3;
 
 /// Tide: tide as set up (its own choice of node Hessian); TideSymDual2 / TideTaped: tide's
-/// Hessian with the node Hessian method forced, to show the choice.
-enum class Impl { Tide, TideSymDual2, TideTaped, FiniteDifference, EigenFixed, EigenDynamic, Adolc };
+/// Hessian with the node Hessian method forced, to show the choice; TideUnbatched: tide's
+/// Jacobian node by node for a problem that batches nodes (batch_nodes off), to show batching.
+enum class Impl { Tide, TideSymDual2, TideTaped, TideUnbatched, FiniteDifference, EigenFixed, EigenDynamic, Adolc };
 enum class What { Setup, G, Jac, Hess };
 
 const char* impl_name(Impl i) {
@@ -73,6 +74,7 @@ const char* impl_name(Impl i) {
     case Impl::Tide: return "tide";
     case Impl::TideSymDual2: return "tide_symdual2";
     case Impl::TideTaped: return "tide_taped";
+    case Impl::TideUnbatched: return "tide_unbatched";
     case Impl::FiniteDifference: return "fd";
     case Impl::EigenFixed: return "eigen_fixed";
     case Impl::EigenDynamic: return "eigen_dynamic";
@@ -90,22 +92,12 @@ const char* what_name(What w) {
   return "?";
 }
 
-/// K equal intervals with n nodes each, from the breakpoints k / K. (Mesh::uniform(K) throws
-/// for K >= ~5e4: its K fractions 1/K sum to 1 only within ~K eps, above the 1e-12 that
-/// Mesh::from_fractions accepts; from_breakpoints renormalises the fractions first.)
-Mesh uniform_mesh(int intervals, int nodes_per_interval) {
-  std::vector<double> breakpoints(static_cast<std::size_t>(intervals) + 1);
-  for (int k = 0; k <= intervals; ++k) breakpoints[k] = static_cast<double>(k) / intervals;
-  breakpoints.back() = 1.0;
-  return Mesh::from_breakpoints(breakpoints, {nodes_per_interval});
-}
-
 /// A mesh with about `nodes` collocation nodes for the method.
 Mesh mesh_for(Method m, int nodes) {
   switch (m) {
-    case Method::Trapezoidal: return uniform_mesh(nodes - 1, 1);           // K + 1 nodes
-    case Method::HermiteSimpson: return uniform_mesh((nodes - 1) / 2, 1);  // 2 K + 1 nodes
-    case Method::Radau: return uniform_mesh(nodes / 4, 4);                 // 4 K nodes
+    case Method::Trapezoidal: return Mesh::uniform(nodes - 1, 1);           // K + 1 nodes
+    case Method::HermiteSimpson: return Mesh::uniform((nodes - 1) / 2, 1);  // 2 K + 1 nodes
+    case Method::Radau: return Mesh::uniform(nodes / 4, 4);                 // 4 K nodes
   }
   return Mesh::uniform(1);
 }
@@ -219,9 +211,19 @@ struct Context : AnyContext {
   std::unique_ptr<bench::NodeAssembly<P>> assembly;
   std::unique_ptr<bench::FiniteDifferenceBaseline<P>> fd;
   std::shared_ptr<void> eigen_fixed, eigen_dynamic, adolc;  // typed in bench_eval
+  /// The same problem with batch_nodes off (built on first use; TideUnbatched).
+  struct Unbatched : P {
+    static constexpr bool batch_nodes = false;
+  };
+  std::unique_ptr<tide::nlp::TranscribedNlp<Unbatched>> unbatched;
+  Method method;
+  int mesh_nodes;
 
   Context(Method m, int nodes)
-      : problem(make_problem<P>()), nlp(problem, m, mesh_for(m, nodes), problem.guess()) {
+      : problem(make_problem<P>()),
+        nlp(problem, m, mesh_for(m, nodes), problem.guess()),
+        method(m),
+        mesh_nodes(nodes) {
     const auto n = static_cast<std::size_t>(nlp.variables());
     x.resize(n);
     nlp.initial_point(x);
@@ -241,6 +243,14 @@ struct Context : AnyContext {
   bench::NodeAssembly<P>& node_assembly() {
     if (!assembly) assembly = std::make_unique<bench::NodeAssembly<P>>(nlp);
     return *assembly;
+  }
+  tide::nlp::TranscribedNlp<Unbatched>& unbatched_nlp() {
+    if (!unbatched) {
+      const Unbatched plain{problem};
+      unbatched = std::make_unique<tide::nlp::TranscribedNlp<Unbatched>>(
+          plain, method, mesh_for(method, mesh_nodes), plain.guess());
+    }
+    return *unbatched;
   }
 };
 
@@ -407,6 +417,27 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
       c.nlp.set_node_hessian(chosen);
       return;
     }
+    case Impl::TideUnbatched: {
+      // The same NLP node by node (batch_nodes off): same structure, values within rounding
+      // of the batched ones (vector sin/cos/exp/log, FMA contraction).
+      auto& plain = c.unbatched_nlp();
+      if (plain.jacobian_nonzeros() != c.nlp.jacobian_nonzeros()) {
+        state.SkipWithError("the unbatched NLP has another Jacobian structure");
+        return;
+      }
+      plain.jacobian_values(c.x, c.jac);
+      const double err = relative_error(c.jac, c.ref_jac);
+      if (err > 1e-12) {
+        state.SkipWithError(("unbatched Jacobian differs by " + std::to_string(err)).c_str());
+        return;
+      }
+      timed(state, n_nodes, plain.jacobian_nonzeros(), [&] {
+        plain.jacobian_values(c.x, c.jac);
+        benchmark::DoNotOptimize(c.jac.data());
+      });
+      state.counters["check_err"] = err;
+      return;
+    }
     case Impl::FiniteDifference:
       if (!c.fd) c.fd = std::make_unique<bench::FiniteDifferenceBaseline<P>>(c.node_assembly());
       return bench_baseline(state, c, *c.fd, w,
@@ -501,6 +532,7 @@ void register_problem(int max_nodes = 100000) {
       add(Impl::Tide, What::Hess);
       add(Impl::TideSymDual2, What::Hess);
       add(Impl::TideTaped, What::Hess);
+      if constexpr (tide::ocp::batch_nodes_of<P>) add(Impl::TideUnbatched, What::Jac);
       for (Impl b : baselines) {
         add(b, What::Jac);
         add(b, What::Hess);

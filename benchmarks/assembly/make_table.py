@@ -130,6 +130,23 @@ def main():
                 "-" if taped is None else ("forward-over-reverse (Taped)" if taped else "SymDual2")))
     w("")
 
+    # ---- node batching -----------------------------------------------------------------------
+    batched_rows = [(p, m, n) for p in problems for m in METHODS for n in sizes
+                    if t(p, m, "tide_unbatched", "jac", n) is not None]
+    if batched_rows:
+        w("### tide: the Jacobian four nodes per pass (Dual<Pack4, P>) and node by node, same run")
+        w("")
+        w("| problem | method | nodes | batched (tide) | node by node | node by node / batched | "
+          "nodes sharing a scatter map |")
+        w("|---|---|---:|---:|---:|---:|---:|")
+        for p, m, n in batched_rows:
+            a, b = t(p, m, "tide", "jac", n), t(p, m, "tide_unbatched", "jac", n)
+            w("| %s | %s | %d | %s | %s | %s | %s |" % (
+                p, m, int(c(p, m, "tide", "g", n, "nodes") or n), fmt_time(a), fmt_time(b),
+                fmt(b / a if a and b else None, 2),
+                fmt(c(p, m, "tide", "jac", n, "jac_shared_nodes"), 0)))
+        w("")
+
     # ---- the two node Hessian methods -------------------------------------------------------
     w("### tide: the two node Hessian methods in the same run (time per call; ratio Taped / SymDual2)")
     w("")

@@ -38,7 +38,8 @@ struct Lanes {
   std::array<D, 4> scalar;
   DP packed;
 };
-Lanes make_lanes(const std::array<double, 4>& values, unsigned seed, bool zero_tangent_lane = false) {
+Lanes make_lanes(const std::array<double, 4>& values, unsigned seed,
+                 bool zero_tangent_lane = false) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Lanes lanes;

@@ -60,7 +60,8 @@ std::vector<double> jacobian(Nlp& nlp, const std::vector<double>& x) {
 }
 
 template <class P>
-void expect_batched_equals_unbatched(const P& problem, Method method, const Mesh& mesh) {
+void expect_batched_equals_unbatched(const P& problem, Method method, const Mesh& mesh,
+                                     bool partial_last_batch = true) {
   SCOPED_TRACE(tide::transcription::to_string(method));
   const Batched<P> batched_problem{problem};
   const Unbatched<P> unbatched_problem{problem};
@@ -69,7 +70,9 @@ void expect_batched_equals_unbatched(const P& problem, Method method, const Mesh
                                                     problem.guess());
   static_assert(decltype(batched)::batches_nodes && !decltype(unbatched)::batches_nodes);
   ASSERT_EQ(batched.jacobian_nonzeros(), unbatched.jacobian_nonzeros());
-  ASSERT_NE(batched.collocation_count() % 4, 0) << "the mesh should leave a partial last batch";
+  if (partial_last_batch) {
+    ASSERT_NE(batched.collocation_count() % 4, 0) << "the mesh should leave a partial last batch";
+  }
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const std::vector<double> x = perturbed_point(batched, seed);
     const std::vector<double> a = jacobian(batched, x), b = jacobian(unbatched, x);
@@ -95,6 +98,20 @@ TEST(NodeBatching, MinimumTimeDoubleIntegrator) {
 }
 TEST(NodeBatching, CartPole) { expect_all_methods(bench::CartPole{}); }
 TEST(NodeBatching, Quadrotor) { expect_all_methods(bench::Quadrotor{}); }
+
+// Uniform meshes long enough that most batches are four nodes sharing one scatter map
+// (ScatterMap::assign4): consecutive nodes (trapezoidal), nodes and midpoints apart
+// (Hermite-Simpson), nodes at one position of their interval (Radau).
+TEST(NodeBatching, SharedMapBatchesOnUniformMeshes) {
+  const bench::Quadrotor q;
+  expect_batched_equals_unbatched(q, Method::Trapezoidal, Mesh::uniform(42));
+  expect_batched_equals_unbatched(q, Method::HermiteSimpson, Mesh::uniform(21));
+  expect_batched_equals_unbatched(q, Method::Radau, Mesh::uniform(9, 4), false);
+  const Batched<bench::Quadrotor> problem{q};
+  tide::nlp::TranscribedNlp<Batched<bench::Quadrotor>> nlp(problem, Method::Trapezoidal,
+                                                           Mesh::uniform(42), q.guess());
+  EXPECT_GE(nlp.jacobian_shared_nodes(), 40);  // every interior node shares node 1's map
+}
 
 /// x' = (x2^2 if x1 > 0, else -3 x2), x2' = u: the branch depends on the node's state.
 struct Branching {

@@ -26,11 +26,10 @@
 /// Evaluations allocate no heap memory.
 #pragma once
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <bitset>
 #include <cmath>
-#include <cstring>
 #include <exception>
 #include <limits>
 #include <random>
@@ -446,7 +445,9 @@ class TranscribedNlp {
       // Unused lanes (-1) repeat the last used node.
       int used = lanes;
       while (batch[static_cast<std::size_t>(used - 1)] < 0) --used;
-      const auto node = [&](int l) { return batch[static_cast<std::size_t>(std::min(l, used - 1))]; };
+      const auto node = [&](int l) {
+        return batch[static_cast<std::size_t>(std::min(l, used - 1))];
+      };
       for_each_node_input(vars, [&](int a, J& z) {
         for (int l = 0; l < lanes; ++l) z.a.set(l, node_input(x, node(l), a));
       });
@@ -1333,7 +1334,7 @@ class TranscribedNlp {
   // Entries from here on are written by no block: they take their constant (one copy).
   Index jac_constant_tail_ = 0;
   std::vector<Index> hess_unwritten_;     // Hessian entries no block writes (kept at 0)
-  std::vector<std::array<int, 4>> jac_batches_;  // lanes' nodes (-1: unused) of the batched Jacobian
+  std::vector<std::array<int, 4>> jac_batches_;  // batched Jacobian: lanes' nodes (-1: unused)
   sparse::ScatterMap jac_nodes_, jac_boundary_, grad_nodes_, grad_boundary_, hess_nodes_,
       hess_boundary_;
 };

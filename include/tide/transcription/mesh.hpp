@@ -105,7 +105,9 @@ class Mesh {
 
  private:
   Mesh(std::vector<double> breakpoints, std::vector<double> lengths, std::vector<int> nodes)
-      : breakpoints_(std::move(breakpoints)), lengths_(std::move(lengths)), nodes_(std::move(nodes)) {}
+      : breakpoints_(std::move(breakpoints)),
+        lengths_(std::move(lengths)),
+        nodes_(std::move(nodes)) {}
   std::vector<double> breakpoints_;
   std::vector<double> lengths_;
   std::vector<int> nodes_;
