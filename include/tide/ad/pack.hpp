@@ -81,7 +81,8 @@ struct Pack4 {
   Pack4() = default;
   /// The same number in every lane; implicit, so that model constants combine with packs.
   constexpr Pack4(double s) : x{s, s, s, s} {}  // NOLINT(google-explicit-constructor)
-  constexpr explicit Pack4(Lanes lanes) : x(lanes) {}
+  // By reference: a 32-byte vector passed by value draws GCC's ABI note in non-AVX builds.
+  constexpr explicit Pack4(const Lanes& lanes) : x(lanes) {}
   constexpr Pack4(double l0, double l1, double l2, double l3) : x{l0, l1, l2, l3} {}
 
   /// Lane l's value.
