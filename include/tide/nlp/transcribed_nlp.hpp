@@ -8,7 +8,9 @@
 /// - a node term is the function z_i -> [(tf - t0) f, path c, (tf - t0) L] of
 ///   z_i = [x_i, u_i, p, (t0, tf)] (width W, a compile-time constant);
 /// - its Jacobian block comes from one pass with Dual<double, P>, P the number
-///   of colours of a column colouring of the block (sparse/colouring.hpp), its
+///   of colours of a column colouring of the block (sparse/colouring.hpp; with
+///   P::batch_nodes, four nodes per pass with Dual<Pack4, P>,
+///   docs/math/node-batching.md), its
 ///   Lagrangian Hessian block from one pass with SymDual2<Q> on the multiplier
 ///   weighted sum, Q the number of inputs that appear in a nonzero second
 ///   derivative (the others are constants of that pass), or, from Q = 12 on, by
