@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <span>
 #include <vector>
@@ -59,6 +60,30 @@ std::vector<double> jacobian(Nlp& nlp, const std::vector<double>& x) {
   return values;
 }
 
+/// same[k] = the index in b's Jacobian storage of the entry stored at k in a's (an error when
+/// the two store different entries).
+template <class A, class B>
+std::vector<std::size_t> same_entry(const A& a, const B& b) {
+  const auto nnz = static_cast<std::size_t>(a.jacobian_nonzeros());
+  std::vector<tide::Index> ra(nnz), ca(nnz), rb(nnz), cb(nnz);
+  a.jacobian_structure(ra, ca);
+  b.jacobian_structure(rb, cb);
+  std::map<std::pair<tide::Index, tide::Index>, std::size_t> where;
+  for (std::size_t k = 0; k < nnz; ++k) where[{rb[k], cb[k]}] = k;
+  EXPECT_EQ(where.size(), nnz) << "an entry stored twice";
+  std::vector<std::size_t> same(nnz);
+  for (std::size_t k = 0; k < nnz; ++k) {
+    const auto found = where.find({ra[k], ca[k]});
+    if (found == where.end()) {
+      ADD_FAILURE() << "entry (" << ra[k] << ", " << ca[k] << ") only in the batched Jacobian";
+      same[k] = 0;
+    } else {
+      same[k] = found->second;
+    }
+  }
+  return same;
+}
+
 template <class P>
 void expect_batched_equals_unbatched(const P& problem, Method method, const Mesh& mesh,
                                      bool partial_last_batch = true) {
@@ -73,11 +98,15 @@ void expect_batched_equals_unbatched(const P& problem, Method method, const Mesh
   if (partial_last_batch) {
     ASSERT_NE(batched.collocation_count() % 4, 0) << "the mesh should leave a partial last batch";
   }
+  // The two store the same entries, maybe in different orders (batches of four nodes sharing
+  // a map are stored interleaved): compare entry (row, col) with entry (row, col).
+  const std::vector<std::size_t> same = same_entry(batched, unbatched);
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const std::vector<double> x = perturbed_point(batched, seed);
     const std::vector<double> a = jacobian(batched, x), b = jacobian(unbatched, x);
     for (std::size_t k = 0; k < a.size(); ++k)
-      EXPECT_NEAR(a[k], b[k], kRelativeTolerance * std::max(1.0, std::abs(b[k]))) << "entry " << k;
+      EXPECT_NEAR(a[k], b[same[k]], kRelativeTolerance * std::max(1.0, std::abs(b[same[k]])))
+          << "entry " << k;
   }
 }
 
@@ -110,7 +139,10 @@ TEST(NodeBatching, SharedMapBatchesOnUniformMeshes) {
   const Batched<bench::Quadrotor> problem{q};
   tide::nlp::TranscribedNlp<Batched<bench::Quadrotor>> nlp(problem, Method::Trapezoidal,
                                                            Mesh::uniform(42), q.guess());
-  EXPECT_GE(nlp.jacobian_shared_nodes(), 40);  // every interior node shares node 1's map
+  // The 41 interior nodes: ten batches stored interleaved, which read one map, and the last
+  // one in a batch with the end nodes.
+  EXPECT_EQ(nlp.jacobian_interleaved_nodes(), 40);
+  EXPECT_GE(nlp.jacobian_shared_nodes(), 39);
 }
 
 /// x' = (x2^2 if x1 > 0, else -3 x2), x2' = u: the branch depends on the node's state.
@@ -156,6 +188,9 @@ TEST(NodeBatching, DivergentBranchesFallBackNodeByNode) {
     (x[static_cast<std::size_t>(nlp.layout().x(ci))] > 0 ? positive : negative) += 1;
   ASSERT_GT(positive, 0);
   ASSERT_GT(negative, 0);
+  // Diverging batches stored interleaved: their nodes are assigned one by one, every fourth
+  // entry (ScatterMap::assign on strided first writes).
+  ASSERT_GT(nlp.jacobian_interleaved_nodes(), 0);
   tide::VectorXd xv = Eigen::Map<tide::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
   const tide::VectorXd lambda = tide::VectorXd::Ones(nlp.constraints());
   const auto report = tide::nlp::check_derivatives(nlp, xv, 1.0, lambda);

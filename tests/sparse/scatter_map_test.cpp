@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -197,6 +198,133 @@ TEST(ScatterMap, IdenticalTermsShareEntriesAndGiveTheSameSums) {
   std::vector<double> out(base.size(), std::numeric_limits<double>::quiet_NaN());
   for (int t = 0; t < n; ++t) map.assign(t, locals[static_cast<std::size_t>(t)].data(), out.data());
   for (std::size_t k = 0; k < out.size(); ++k) EXPECT_DOUBLE_EQ(out[k], expected[k]) << "entry " << k;
+}
+
+/// Stores the terms' first writes in the order: the batches' interleaved runs, then the
+/// other terms' ranges, then the entries no term writes first; remaps the map and returns
+/// the order (order[new index] = old index). Expects every full batch to be interleaved.
+std::vector<Index> store_interleaved(ScatterMap& map, const std::vector<std::array<int, 4>>& batches,
+                                     const std::vector<int>& others, Index n_targets) {
+  std::vector<Index> order;
+  for (const auto& batch : batches) EXPECT_TRUE(map.interleaved_first_write_order(batch, order));
+  for (int t : others) map.first_write_order(t, order);
+  std::vector<unsigned char> placed(static_cast<std::size_t>(n_targets), 0);
+  for (Index k : order) placed[static_cast<std::size_t>(k)] = 1;
+  for (Index k = 0; k < n_targets; ++k)
+    if (!placed[static_cast<std::size_t>(k)]) order.push_back(k);
+  map.remap_targets(tide::sparse::positions_of(order));
+  return order;
+}
+
+/// Four terms' locals interleaved: local4[4 * source + l] = locals[batch[l]][source].
+std::vector<double> interleave(const std::array<int, 4>& batch,
+                               const std::vector<std::vector<double>>& locals) {
+  const std::size_t slots = locals[0].size();
+  std::vector<double> local4(4 * slots);
+  for (std::size_t l = 0; l < 4; ++l)
+    for (std::size_t s = 0; s < slots; ++s)
+      local4[4 * s + l] = locals[static_cast<std::size_t>(batch[l])][s];
+  return local4;
+}
+
+// Nine terms alike (a uniform mesh's interior nodes): each writes five entries of its own,
+// the first with a constant, and adds twice more to its own third entry. Two batches of four
+// are stored interleaved (entry j of lane l at 4 j + l), the ninth as a range: assign4 writes
+// the batches as whole vectors, assign() the ninth, or any of them alone (every fourth
+// entry), with the same sums as a plain accumulation.
+TEST(ScatterMap, InterleavedTermsGiveTheSameSums) {
+  const int n = 9, width = 5;
+  std::vector<std::vector<Entry>> terms(n);
+  for (int t = 0; t < n; ++t) {
+    auto& term = terms[static_cast<std::size_t>(t)];
+    term.push_back({2, width * t + 2, 0.25});  // an accumulation before its first write
+    for (int j = 0; j < width; ++j) term.push_back({j, width * t + j, 1.0 + j});
+    term.push_back({4, width * t + 2, -0.5});
+  }
+  const auto n_targets = static_cast<Index>(width * n);
+  std::vector<double> base(static_cast<std::size_t>(n_targets), 0.0);
+  for (int t = 0; t < n; ++t) base[static_cast<std::size_t>(width * t)] = 1.5;
+  ScatterMap map = build(terms);
+  std::vector<unsigned char> written(base.size(), 0);
+  map.split_first_writes(written, base.data());
+  std::vector<Index> first;
+  map.first_write_order(first);
+  map.remap_targets(tide::sparse::positions_of(first));
+  EXPECT_EQ(map.shared_terms(), n - 1);
+  const std::vector<std::array<int, 4>> batches{{0, 1, 2, 3}, {4, 5, 6, 7}};
+  // order[i]: the node-major index of the entry stored at i; first[...]: its original target.
+  const std::vector<Index> order = store_interleaved(map, batches, {8}, n_targets);
+  EXPECT_EQ(map.contiguous_terms(), n);  // strided or contiguous, all without target reads
+  EXPECT_TRUE(map.terms_independent());
+  EXPECT_EQ(map.shared_terms(), 7);  // the eight interleaved read one; the ninth its own
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<std::vector<double>> locals(terms.size(), std::vector<double>(width));
+  for (auto& l : locals)
+    for (double& v : l) v = unit(rng);
+  const std::vector<double> expected = reference(terms, locals, base);
+  const auto original = [&](std::size_t i) {
+    return static_cast<std::size_t>(first[static_cast<std::size_t>(order[i])]);
+  };
+  alignas(32) double local4[4 * width];
+  std::vector<double> out(base.size(), std::numeric_limits<double>::quiet_NaN());
+  for (const auto& batch : batches) {
+    const std::vector<double> l4 = interleave(batch, locals);
+    std::copy(l4.begin(), l4.end(), local4);
+    EXPECT_TRUE(map.assign4(batch, local4, out.data()));
+  }
+  map.assign(8, locals[8].data(), out.data());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    EXPECT_DOUBLE_EQ(out[i], expected[original(i)]) << "entry " << i;
+  // Interleaved terms assigned one by one: the same values.
+  std::vector<double> one(base.size(), std::numeric_limits<double>::quiet_NaN());
+  for (int t = 0; t < n; ++t) map.assign(t, locals[static_cast<std::size_t>(t)].data(), one.data());
+  for (std::size_t i = 0; i < one.size(); ++i)
+    EXPECT_DOUBLE_EQ(one[i], expected[original(i)]) << "entry " << i;
+  // Lanes out of order are not the stored interleaving: assign4 declines.
+  EXPECT_FALSE(map.assign4({1, 0, 2, 3}, local4, out.data()));
+}
+
+// Terms that add to the previous term's entry (entries written by two terms): interleaving
+// a batch keeps the sums right, whichever way assign4 then takes (or declines).
+TEST(ScatterMap, InterleavedTermsAddingToOthersGiveTheSameSums) {
+  const int n = 6;
+  std::vector<std::vector<Entry>> terms(n);
+  for (int t = 0; t < n; ++t) {
+    auto& term = terms[static_cast<std::size_t>(t)];
+    term.push_back({0, 2 * t, 0.5});
+    term.push_back({1, 2 * t + 1, -1.0});
+    if (t >= 1) term.push_back({2, 2 * t - 1, 2.0});  // onto the previous term's entry
+  }
+  const auto n_targets = static_cast<Index>(2 * n);
+  const std::vector<double> base(static_cast<std::size_t>(n_targets), 0.0);
+  ScatterMap map = build(terms);
+  std::vector<unsigned char> written(base.size(), 0);
+  map.split_first_writes(written, base.data());
+  EXPECT_FALSE(map.terms_independent());
+  std::vector<Index> first;
+  map.first_write_order(first);
+  map.remap_targets(tide::sparse::positions_of(first));
+  const std::array<int, 4> batch{1, 2, 3, 4};
+  const std::vector<Index> order = store_interleaved(map, {batch}, {0, 5}, n_targets);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<std::vector<double>> locals(terms.size(), std::vector<double>(3));
+  for (auto& l : locals)
+    for (double& v : l) v = unit(rng);
+  const std::vector<double> expected = reference(terms, locals, base);
+  std::vector<double> out(base.size(), std::numeric_limits<double>::quiet_NaN());
+  // Term order: every first write before the additions onto it.
+  map.assign(0, locals[0].data(), out.data());
+  alignas(32) double local4[12];
+  const std::vector<double> l4 = interleave(batch, locals);
+  std::copy(l4.begin(), l4.end(), local4);
+  if (!map.assign4(batch, local4, out.data()))
+    for (int t : batch) map.assign(t, locals[static_cast<std::size_t>(t)].data(), out.data());
+  map.assign(5, locals[5].data(), out.data());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    EXPECT_DOUBLE_EQ(out[i], expected[static_cast<std::size_t>(first[static_cast<std::size_t>(order[i])])])
+        << "entry " << i;
 }
 
 TEST(ScatterMap, ScatteredFirstWritesAreNotTakenForContiguous) {

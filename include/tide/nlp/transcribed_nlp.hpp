@@ -189,6 +189,10 @@ class TranscribedNlp {
     }
   }
 
+  /// Nodes whose Jacobian entries are stored interleaved with three others' (batches of
+  /// four sharing one scatter map, see interleave_jacobian_batches).
+  int jacobian_interleaved_nodes() const { return jac_interleaved_nodes_; }
+
   Index jacobian_nonzeros() const { return jacobian_.nonzeros(); }
   void jacobian_structure(std::span<Index> rows, std::span<Index> cols) const {
     std::copy(jacobian_.rows().begin(), jacobian_.rows().end(), rows.begin());
@@ -501,6 +505,48 @@ class TranscribedNlp {
       for (std::size_t l = 0; l < 4 && i + l < rest.size(); ++l) batch[l] = rest[i + l];
       jac_batches_.push_back(batch);
     }
+  }
+
+  /// Stores the entries of every batch of four nodes sharing one scatter map interleaved
+  /// (entry j of lane l at 4 j + l of the batch's run; ScatterMap::interleaved_first_write_order),
+  /// the runs first, in batch order, then the other nodes' ranges in batch order, then the rest
+  /// as before. A batch's values are then stored as they come out of Dual<Pack4, P>, one
+  /// whole vector per entry with no transposes, and the batches write the Jacobian in one
+  /// sequential pass (docs/math/node-batching.md, "Interleaved storage"). Only when no entry
+  /// is written by two nodes (the batches are then planned by map).
+  void interleave_jacobian_batches() {
+    if (!jac_nodes_.terms_independent()) return;
+    const auto nnz = static_cast<std::size_t>(jacobian_.nonzeros());
+    std::vector<Index> order;  // order[new index] = current index
+    order.reserve(nnz);
+    std::vector<const std::array<int, 4>*> others;
+    int interleaved = 0;
+    for (const std::array<int, 4>& batch : jac_batches_) {
+      if (batch[3] >= 0 && jac_nodes_.interleaved_first_write_order(batch, order))
+        interleaved += 4;
+      else
+        others.push_back(&batch);
+    }
+    if (interleaved == 0) return;
+    jac_interleaved_nodes_ = interleaved;
+    for (const std::array<int, 4>* batch : others)
+      for (int node : *batch)
+        if (node >= 0) jac_nodes_.first_write_order(node, order);
+    std::vector<unsigned char> placed(nnz, 0);
+    for (Index k : order) placed[static_cast<std::size_t>(k)] = 1;
+    for (std::size_t k = 0; k < nnz; ++k)  // the boundary block and the constant tail
+      if (!placed[k]) order.push_back(static_cast<Index>(k));
+    const std::vector<Index> position = sparse::positions_of(order);
+    // The tail (entries no block writes) keeps its place.
+    TIDE_ASSERT(jac_constant_tail_ == jacobian_.nonzeros() ||
+                position[static_cast<std::size_t>(jac_constant_tail_)] == jac_constant_tail_);
+    std::vector<double> constant(nnz);
+    for (std::size_t i = 0; i < nnz; ++i)
+      constant[i] = jacobian_constant_[static_cast<std::size_t>(order[i])];
+    jacobian_.reorder(position);
+    jacobian_constant_ = std::move(constant);
+    jac_nodes_.remap_targets(position);
+    jac_boundary_.remap_targets(position);
   }
 
   /// Node Lagrangian Hessian blocks with SymDual2<Q>: only the inputs with a slot (those in a
@@ -1184,7 +1230,10 @@ class TranscribedNlp {
       jac_nodes_.remap_targets(position);
       jac_boundary_.remap_targets(position);
     }
-    if constexpr (batches_nodes) plan_jacobian_batches();
+    if constexpr (batches_nodes) {
+      plan_jacobian_batches();
+      interleave_jacobian_batches();
+    }
 
     // Gradient of the objective (dense vector; entries scaled by s_z / s_f).
     for (int ci = 0; ci < collocation_count(); ++ci) {
@@ -1337,6 +1386,7 @@ class TranscribedNlp {
   Index jac_constant_tail_ = 0;
   std::vector<Index> hess_unwritten_;     // Hessian entries no block writes (kept at 0)
   std::vector<std::array<int, 4>> jac_batches_;  // batched Jacobian: lanes' nodes (-1: unused)
+  int jac_interleaved_nodes_ = 0;
   sparse::ScatterMap jac_nodes_, jac_boundary_, grad_nodes_, grad_boundary_, hess_nodes_,
       hess_boundary_;
 };

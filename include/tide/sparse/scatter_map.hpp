@@ -51,6 +51,7 @@ inline void transpose4(const V4& a, const V4& b, const V4& c, const V4& d, V4 ro
   rows[3] = __builtin_shuffle(t1, t3, I4{2, 3, 6, 7});
 #endif
 }
+
 }  // namespace detail
 
 /// Scatter entries grouped by term (node): the entries of term i are
@@ -123,6 +124,36 @@ class ScatterMap {
       for (Index k = offsets_[t]; k < offsets_[t] + firsts_[t]; ++k) order.push_back(targets_[k]);
   }
 
+  /// Appends the targets of term t's first writes (in the order assign() writes them).
+  void first_write_order(int term, std::vector<Index>& order) const {
+    TIDE_CHECK(firsts_.size() + 1 == offsets_.size(), Error,
+               "ScatterMap::first_write_order needs split_first_writes first");
+    TIDE_CHECK(term >= 0 && static_cast<std::size_t>(term) < firsts_.size(), BoundsError,
+               "ScatterMap::first_write_order: no term " << term);
+    const auto t = static_cast<std::size_t>(term);
+    for (Index k = offsets_[t]; k < offsets_[t] + firsts_[t]; ++k) order.push_back(targets_[k]);
+  }
+
+  /// Appends the first-write targets of the four terms terms[0..3] interleaved, entry j of
+  /// terms[l] at 4 j + l of the appended run, when the four read one term's entries
+  /// (share_identical_terms) and each writes one contiguous range; returns false, appending
+  /// nothing, otherwise. Storing the global entries in this order lets assign4 write the
+  /// four terms as one run of whole vectors (docs/math/node-batching.md, "Interleaved
+  /// storage").
+  bool interleaved_first_write_order(const std::array<int, 4>& terms,
+                                     std::vector<Index>& order) const {
+    if (firsts_.size() + 1 != offsets_.size()) return false;
+    const int d = data_term_[static_cast<std::size_t>(terms[0])];
+    for (int term : terms) {
+      const auto t = static_cast<std::size_t>(term);
+      if (data_term_[t] != d || first_target_[t] < 0 || first_stride_[t] != 1) return false;
+    }
+    const Index n = firsts_[static_cast<std::size_t>(d)];
+    for (Index j = 0; j < n; ++j)
+      for (int term : terms) order.push_back(first_target_[static_cast<std::size_t>(term)] + j);
+    return true;
+  }
+
   /// Renames every target: target -> new_position[target] (after the global entries have
   /// been reordered, e.g. by Pattern::reorder with the same permutation).
   void remap_targets(const std::vector<Index>& new_position) {
@@ -154,11 +185,16 @@ class ScatterMap {
     const double* base = bases_.data() + base_offset_[d];
     const int* s = source + begin;
     const double* c = coefficient + begin;
-    if (const Index first = first_target_[t]; first >= 0) {
+    if (const Index first = first_target_[t]; first >= 0 && first_stride_[t] == 1) {
       // The first writes fill global[first ...] in entry order: no target reads.
       double* out = global + first;
       for (Index j = 0; j < n_based; ++j) out[j] = base[j] + c[j] * local[Stride * s[j]];
       for (Index j = n_based; j < n_first; ++j) out[j] = c[j] * local[Stride * s[j]];
+    } else if (first >= 0) {  // every first_stride_[t]-th entry (a lane of interleaved terms)
+      const Index step = first_stride_[t];
+      double* out = global + first;
+      for (Index j = 0; j < n_based; ++j) out[j * step] = base[j] + c[j] * local[Stride * s[j]];
+      for (Index j = n_based; j < n_first; ++j) out[j * step] = c[j] * local[Stride * s[j]];
     } else {
       const Index* g = target + begin;
       for (Index j = 0; j < n_based; ++j) global[g[j]] = base[j] + c[j] * local[Stride * s[j]];
@@ -170,13 +206,16 @@ class ScatterMap {
   }
 
   /// assign() of the four terms terms[0..3] from interleaved lanes (entry source of terms[l]
-  /// at local4[4 * source + l]), when the four are contiguous and share their entries
-  /// (share_identical_terms: the interior nodes of a uniform mesh). Each entry's four values
-  /// are then one vector load, and four entries of the four terms are transposed in
-  /// registers and stored as four runs, instead of a strided load per value. Returns false,
-  /// having written nothing, when the terms do not qualify (the caller assigns them one by
-  /// one). The terms' accumulations are added after their first writes, lane by lane: the
-  /// same sums as four assign() calls in lane order. local4 must be 32-byte aligned.
+  /// at local4[4 * source + l]), when the four read one term's entries (share_identical_terms:
+  /// the interior nodes of a uniform mesh). Each entry's four values are one vector load.
+  /// Stored interleaved (interleaved_first_write_order: entry j of terms[l] at
+  /// first + 4 j + l), they are stored as they are, one whole vector per entry, with the
+  /// accumulations that land on that entry added in registers first: each output is written
+  /// once, in sequence. Stored as four contiguous ranges, four entries of the four terms are
+  /// transposed in registers and stored as four runs, and the accumulations added afterwards,
+  /// lane by lane. Either way, the same sums as four assign() calls. Returns false, having
+  /// written nothing, when the terms do not qualify (the caller assigns them one by one).
+  /// local4 must be 32-byte aligned.
   bool assign4(const std::array<int, 4>& terms, const double* local4, double* global) const {
     // Vectors of four doubles, and their unaligned form for the loads and stores (one 32-byte
     // move each: a memcpy may split them into 16-byte halves, which a whole-vector load
@@ -191,29 +230,60 @@ class ScatterMap {
     }
     const auto dd = static_cast<std::size_t>(d);
     const Index begin = offsets_[dd], n_based = based_[dd], n_first = firsts_[dd];
+    const Index mid = begin + n_first, end = offsets_[dd + 1];
     const int* s = sources_.data() + begin;
     const double* c = coefficients_.data() + begin;
     const double* base = bases_.data() + base_offset_[dd];
-    double* out[4];
-    for (std::size_t l = 0; l < 4; ++l) out[l] = global + first_target_[term[l]];
     // v = entry j of the four terms, as a vector.
     const auto load_entry = [&](Index j, V4& v) {
       v = *reinterpret_cast<const V4u*>(local4 + 4 * s[j]);
       v = v * c[j] + (j < n_based ? base[j] : 0.0);
     };
-    Index j = 0;
-    for (; j + 4 <= n_first; j += 4) {
-      V4 entries[4], rows[4];
-      for (int q = 0; q < 4; ++q) load_entry(j + q, entries[q]);
-      detail::transpose4(entries[0], entries[1], entries[2], entries[3], rows);
-      for (int l = 0; l < 4; ++l) *reinterpret_cast<V4u*>(out[l] + j) = rows[l];
+    const Index first = first_target_[term[0]];
+    bool interleaved = true, contiguous = true;
+    for (std::size_t l = 0; l < 4; ++l) {
+      const Index step = n_first < 2 ? 0 : first_stride_[term[l]];
+      interleaved = interleaved && first_target_[term[l]] == first + Index(l) && step % 4 == 0 &&
+                    step <= 4;
+      contiguous = contiguous && step <= 1;
     }
-    for (; j < n_first; ++j) {
-      V4 v;
-      load_entry(j, v);
-      for (int l = 0; l < 4; ++l) out[l][j] = v[l];
+    if (interleaved && accumulations_inside_[dd]) {
+      double* out = global + first;
+      const Index own = first_target_[dd];
+      Index k = mid;  // accumulations, by target (sort_accumulations): entry (target - own) / 4
+      for (Index j = 0; j < n_first; ++j) {
+        V4 v;
+        load_entry(j, v);
+        for (; k < end && ((targets_[k] - own) >> 2) == j; ++k)
+          v += *reinterpret_cast<const V4u*>(local4 + 4 * sources_[k]) * coefficients_[k];
+        *reinterpret_cast<V4u*>(out + 4 * j) = v;
+      }
+      return true;
     }
-    const Index mid = begin + n_first, end = offsets_[dd + 1];
+    if (!interleaved && !contiguous) return false;
+    double* out[4];
+    if (interleaved) {  // accumulations elsewhere: stored first, added after, lane by lane
+      for (std::size_t l = 0; l < 4; ++l) out[l] = global + first + Index(l);
+      for (Index j = 0; j < n_first; ++j) {
+        V4 v;
+        load_entry(j, v);
+        *reinterpret_cast<V4u*>(out[0] + 4 * j) = v;
+      }
+    } else {
+      for (std::size_t l = 0; l < 4; ++l) out[l] = global + first_target_[term[l]];
+      Index j = 0;
+      for (; j + 4 <= n_first; j += 4) {
+        V4 entries[4], rows[4];
+        for (int q = 0; q < 4; ++q) load_entry(j + q, entries[q]);
+        detail::transpose4(entries[0], entries[1], entries[2], entries[3], rows);
+        for (int l = 0; l < 4; ++l) *reinterpret_cast<V4u*>(out[l] + j) = rows[l];
+      }
+      for (; j < n_first; ++j) {
+        V4 v;
+        load_entry(j, v);
+        for (int l = 0; l < 4; ++l) out[l][j] = v[l];
+      }
+    }
     for (std::size_t l = 0; l < 4; ++l) {
       const Index shift = target_shift_[term[l]];
       for (Index k = mid; k < end; ++k)
@@ -224,8 +294,9 @@ class ScatterMap {
 
   Index size() const { return static_cast<Index>(sources_.size()); }
   int terms() const { return offsets_.empty() ? 0 : static_cast<int>(offsets_.size()) - 1; }
-  /// Terms whose first writes fill one contiguous range of the global entries (assign()
-  /// streams through those without reading targets).
+  /// Terms whose first writes fill one contiguous range of the global entries, or every
+  /// k-th entry of one (a lane of interleaved terms): assign() streams through those
+  /// without reading targets.
   int contiguous_terms() const {
     return static_cast<int>(std::count_if(first_target_.begin(), first_target_.end(),
                                           [](Index f) { return f >= 0; }));
@@ -237,12 +308,8 @@ class ScatterMap {
   /// split_first_writes and contiguous terms; false otherwise.
   bool terms_independent() const {
     if (firsts_.size() + 1 != offsets_.size()) return false;
-    for (std::size_t t = 0; t < firsts_.size(); ++t) {
-      const Index first = first_target_[t];
-      if (first < 0) return false;
-      for (Index k = offsets_[t] + firsts_[t]; k < offsets_[t + 1]; ++k)
-        if (targets_[k] < first || targets_[k] >= first + firsts_[t]) return false;
-    }
+    for (std::size_t t = 0; t < firsts_.size(); ++t)
+      if (first_target_[t] < 0 || !accumulations_inside_[t]) return false;
     return true;
   }
   /// Terms whose assign() reads the entries of an earlier, identical term (see
@@ -270,25 +337,58 @@ class ScatterMap {
   }
 
   /// first_target_[t] = the target of term t's first first write when its first writes have
-  /// consecutive targets (0 when it has none), -1 otherwise (or before split_first_writes).
+  /// targets at one positive stride, first_stride_[t], from it (0 when it has none; stride 1
+  /// when it has fewer than two), -1 otherwise (or before split_first_writes). Then sorts
+  /// the accumulations and finds the terms whose accumulations stay inside their own first
+  /// writes, and the terms alike.
   void find_contiguous_first_writes() {
-    first_target_.assign(offsets_.empty() ? 0 : offsets_.size() - 1, -1);
-    if (firsts_.size() != first_target_.size()) {
+    const std::size_t terms = offsets_.empty() ? 0 : offsets_.size() - 1;
+    first_target_.assign(terms, -1);
+    first_stride_.assign(terms, 1);
+    accumulations_inside_.assign(terms, 0);
+    if (firsts_.size() != terms) {
       share_identical_terms();  // none: not split yet
       return;
     }
-    for (std::size_t t = 0; t < firsts_.size(); ++t) {
+    for (std::size_t t = 0; t < terms; ++t) {
       const Index begin = offsets_[t], n = firsts_[t];
       if (n == 0) {  // nothing to write first: trivially contiguous
         first_target_[t] = 0;
         continue;
       }
-      bool consecutive = true;
-      for (Index j = 1; j < n && consecutive; ++j)
-        consecutive = targets_[begin + j] == targets_[begin] + j;
-      if (consecutive) first_target_[t] = targets_[begin];
+      const Index step = n < 2 ? 1 : targets_[begin + 1] - targets_[begin];
+      bool regular = step > 0;
+      for (Index j = 1; j < n && regular; ++j)
+        regular = targets_[begin + j] == targets_[begin] + j * step;
+      if (!regular) continue;
+      first_target_[t] = targets_[begin];
+      first_stride_[t] = step;
     }
+    sort_accumulations();
     share_identical_terms();
+  }
+
+  /// Orders every term's accumulations (the entries after its first writes) by target,
+  /// keeping the order of those with one target (so every sum is added in the same order),
+  /// and marks the terms whose accumulations all land on their own first writes: assign4
+  /// then adds them in registers before storing.
+  void sort_accumulations() {
+    std::vector<Index> entries;
+    for (std::size_t t = 0; t < firsts_.size(); ++t) {
+      const Index mid = offsets_[t] + firsts_[t], end = offsets_[t + 1];
+      entries.clear();
+      for (Index k = offsets_[t]; k < end; ++k) entries.push_back(k);
+      std::stable_sort(entries.begin() + firsts_[t], entries.end(),
+                       [this](Index a, Index b) { return targets_[a] < targets_[b]; });
+      permute_term(t, entries);
+      const Index first = first_target_[t], step = first_stride_[t];
+      bool inside = first >= 0;
+      for (Index k = mid; k < end && inside; ++k) {
+        const Index offset = targets_[k] - first;
+        inside = offset >= 0 && offset % step == 0 && offset / step < firsts_[t];
+      }
+      accumulations_inside_[t] = inside;
+    }
   }
 
   /// Lets assign() of a contiguous term read the entries of an earlier contiguous term with
@@ -338,7 +438,8 @@ class ScatterMap {
   /// Terms r and t (both contiguous) have the same entries up to where they are written.
   bool same_entries(std::size_t r, std::size_t t) const {
     const Index n = offsets_[r + 1] - offsets_[r];
-    if (n != offsets_[t + 1] - offsets_[t] || firsts_[r] != firsts_[t] || based_[r] != based_[t])
+    if (n != offsets_[t + 1] - offsets_[t] || firsts_[r] != firsts_[t] ||
+        based_[r] != based_[t] || first_stride_[r] != first_stride_[t])
       return false;
     const Index br = offsets_[r], bt = offsets_[t];
     for (Index j = 0; j < n; ++j) {
@@ -365,6 +466,8 @@ class ScatterMap {
   std::vector<double> bases_;        // their base constants, term after term, in entry order
   std::vector<Index> base_offset_;   // per term: where its constants start in bases_
   std::vector<Index> first_target_;  // per term: target of the first first write if contiguous
+  std::vector<Index> first_stride_;  // per term: distance of its first writes' targets
+  std::vector<unsigned char> accumulations_inside_;  // per term: all on its own first writes
   std::vector<int> data_term_;       // per term: the term whose entries assign() reads
   std::vector<Index> target_shift_;  // per term: its accumulation targets minus data_term_'s
 };
