@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <exception>
 #include <limits>
+#include <map>
 #include <memory>
 #include <random>
 #include <span>
@@ -254,6 +255,26 @@ struct Context : AnyContext {
   }
 };
 
+/// position[k] = where b stores the Jacobian entry a stores at k; empty when the two NLPs
+/// have different entries.
+template <class A, class B>
+std::vector<Index> same_entries(const A& a, const B& b) {
+  const auto nnz = static_cast<std::size_t>(a.jacobian_nonzeros());
+  if (static_cast<std::size_t>(b.jacobian_nonzeros()) != nnz) return {};
+  std::vector<Index> ra(nnz), ca(nnz), rb(nnz), cb(nnz);
+  a.jacobian_structure(ra, ca);
+  b.jacobian_structure(rb, cb);
+  std::map<std::pair<Index, Index>, Index> where;
+  for (std::size_t k = 0; k < nnz; ++k) where[{rb[k], cb[k]}] = static_cast<Index>(k);
+  std::vector<Index> position(nnz);
+  for (std::size_t k = 0; k < nnz; ++k) {
+    const auto found = where.find({ra[k], ca[k]});
+    if (found == where.end()) return {};
+    position[k] = found->second;
+  }
+  return position;
+}
+
 std::unique_ptr<AnyContext> g_context;
 std::string g_context_key;
 
@@ -375,10 +396,13 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
         state.counters["node_width"] = c.nlp.W;
         state.counters["jac_colours"] = c.nlp.jacobian_colours();
         state.counters["jac_seed_width"] = c.nlp.jacobian_seed_width();
-        // Nodes whose block is one contiguous range of the values (storage order): all.
+        // Nodes whose block is one contiguous range of the values, or every fourth entry of
+        // one (storage order): all.
         state.counters["jac_contiguous_nodes"] = c.nlp.jacobian_contiguous_nodes();
         // Nodes whose scatter reads an earlier node's identical map (uniform mesh: interior).
         state.counters["jac_shared_nodes"] = c.nlp.jacobian_shared_nodes();
+        // Nodes stored interleaved with three others (batches of four sharing one map).
+        state.counters["jac_interleaved_nodes"] = c.nlp.jacobian_interleaved_nodes();
         // Nodes evaluated four per pass (Dual<Pack4, P>, the problem's batch_nodes).
         state.counters["jac_batched"] = decltype(c.nlp)::batches_nodes ? 1 : 0;
       } else {
@@ -426,7 +450,17 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
         return;
       }
       plain.jacobian_values(c.x, c.jac);
-      const double err = relative_error(c.jac, c.ref_jac);
+      // The two may store the entries in different orders (batches stored interleaved):
+      // compare entry (row, col) with entry (row, col).
+      const std::vector<Index> position = same_entries(plain, c.nlp);
+      if (position.empty()) {
+        state.SkipWithError("the unbatched NLP has other Jacobian entries");
+        return;
+      }
+      std::vector<double> in_tide_order(c.jac.size());
+      for (std::size_t k = 0; k < c.jac.size(); ++k)
+        in_tide_order[static_cast<std::size_t>(position[k])] = c.jac[k];
+      const double err = relative_error(in_tide_order, c.ref_jac);
       if (err > 1e-12) {
         state.SkipWithError(("unbatched Jacobian differs by " + std::to_string(err)).c_str());
         return;

@@ -137,14 +137,15 @@ def main():
         w("### tide: the Jacobian four nodes per pass (Dual<Pack4, P>) and node by node, same run")
         w("")
         w("| problem | method | nodes | batched (tide) | node by node | node by node / batched | "
-          "nodes sharing a scatter map |")
-        w("|---|---|---:|---:|---:|---:|---:|")
+          "nodes sharing a scatter map | nodes stored interleaved |")
+        w("|---|---|---:|---:|---:|---:|---:|---:|")
         for p, m, n in batched_rows:
             a, b = t(p, m, "tide", "jac", n), t(p, m, "tide_unbatched", "jac", n)
-            w("| %s | %s | %d | %s | %s | %s | %s |" % (
+            w("| %s | %s | %d | %s | %s | %s | %s | %s |" % (
                 p, m, int(c(p, m, "tide", "g", n, "nodes") or n), fmt_time(a), fmt_time(b),
                 fmt(b / a if a and b else None, 2),
-                fmt(c(p, m, "tide", "jac", n, "jac_shared_nodes"), 0)))
+                fmt(c(p, m, "tide", "jac", n, "jac_shared_nodes"), 0),
+                fmt(c(p, m, "tide", "jac", n, "jac_interleaved_nodes"), 0)))
         w("")
 
     # ---- the two node Hessian methods -------------------------------------------------------

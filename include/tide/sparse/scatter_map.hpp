@@ -11,7 +11,9 @@
 /// the order of the first writes (`first_write_order`, then `remap_targets`), each term's
 /// first writes fill one contiguous range: assign() then streams through it without
 /// reading the targets, and a term whose entries equal an earlier term's (the interior
-/// nodes of a uniform mesh) reads that term's entries, which stay in cache.
+/// nodes of a uniform mesh) reads that term's entries, which stay in cache. Four such terms
+/// stored interleaved (`interleaved_first_write_order`: entry j of the l-th at 4 j + l) are
+/// assigned together from four-lane values, one vector store per entry (`assign4`).
 #pragma once
 
 #include <algorithm>
