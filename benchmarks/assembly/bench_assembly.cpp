@@ -23,7 +23,6 @@
 #include <cstdlib>
 #include <exception>
 #include <limits>
-#include <map>
 #include <memory>
 #include <random>
 #include <span>
@@ -261,16 +260,11 @@ template <class A, class B>
 std::vector<Index> same_entries(const A& a, const B& b) {
   const auto nnz = static_cast<std::size_t>(a.jacobian_nonzeros());
   if (static_cast<std::size_t>(b.jacobian_nonzeros()) != nnz) return {};
-  std::vector<Index> ra(nnz), ca(nnz), rb(nnz), cb(nnz);
-  a.jacobian_structure(ra, ca);
-  b.jacobian_structure(rb, cb);
-  std::map<std::pair<Index, Index>, Index> where;
-  for (std::size_t k = 0; k < nnz; ++k) where[{rb[k], cb[k]}] = static_cast<Index>(k);
   std::vector<Index> position(nnz);
   for (std::size_t k = 0; k < nnz; ++k) {
-    const auto found = where.find({ra[k], ca[k]});
-    if (found == where.end()) return {};
-    position[k] = found->second;
+    position[k] = b.jacobian_pattern().find(a.jacobian_pattern().rows()[k],
+                                            a.jacobian_pattern().cols()[k]);
+    if (position[k] < 0) return {};
   }
   return position;
 }

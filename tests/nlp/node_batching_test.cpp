@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <random>
 #include <span>
 #include <vector>
@@ -60,26 +59,16 @@ std::vector<double> jacobian(Nlp& nlp, const std::vector<double>& x) {
   return values;
 }
 
-/// same[k] = the index in b's Jacobian storage of the entry stored at k in a's (an error when
-/// the two store different entries).
+/// same[k] = the index in b's Jacobian storage of the entry stored at k in a's (a failure
+/// when b lacks it; equal nonzero counts then make it a permutation).
 template <class A, class B>
 std::vector<std::size_t> same_entry(const A& a, const B& b) {
-  const auto nnz = static_cast<std::size_t>(a.jacobian_nonzeros());
-  std::vector<tide::Index> ra(nnz), ca(nnz), rb(nnz), cb(nnz);
-  a.jacobian_structure(ra, ca);
-  b.jacobian_structure(rb, cb);
-  std::map<std::pair<tide::Index, tide::Index>, std::size_t> where;
-  for (std::size_t k = 0; k < nnz; ++k) where[{rb[k], cb[k]}] = k;
-  EXPECT_EQ(where.size(), nnz) << "an entry stored twice";
-  std::vector<std::size_t> same(nnz);
-  for (std::size_t k = 0; k < nnz; ++k) {
-    const auto found = where.find({ra[k], ca[k]});
-    if (found == where.end()) {
-      ADD_FAILURE() << "entry (" << ra[k] << ", " << ca[k] << ") only in the batched Jacobian";
-      same[k] = 0;
-    } else {
-      same[k] = found->second;
-    }
+  std::vector<std::size_t> same(static_cast<std::size_t>(a.jacobian_nonzeros()));
+  for (std::size_t k = 0; k < same.size(); ++k) {
+    const tide::Index r = a.jacobian_pattern().rows()[k], c = a.jacobian_pattern().cols()[k];
+    const tide::Index at = b.jacobian_pattern().find(r, c);
+    EXPECT_GE(at, 0) << "entry (" << r << ", " << c << ") only in the batched Jacobian";
+    same[k] = at < 0 ? 0 : static_cast<std::size_t>(at);
   }
   return same;
 }

@@ -45,6 +45,29 @@ std::vector<std::vector<Entry>> random_terms(std::mt19937& rng, int terms, Index
   return out;
 }
 
+/// n terms alike: term t writes entries 2 t and 2 t + 1, and (t >= 1) adds to 2 t - 1, the
+/// previous term's second entry (as a mesh node adds to its neighbour's defect).
+std::vector<std::vector<Entry>> chained_terms(int n) {
+  std::vector<std::vector<Entry>> terms(static_cast<std::size_t>(n));
+  for (int t = 0; t < n; ++t) {
+    auto& term = terms[static_cast<std::size_t>(t)];
+    term.push_back({0, 2 * t, 0.5});
+    term.push_back({1, 2 * t + 1, -1.0});
+    if (t >= 1) term.push_back({2, 2 * t - 1, 2.0});
+  }
+  return terms;
+}
+
+/// `terms` local blocks of `slots` values uniform in [-1, 1].
+std::vector<std::vector<double>> random_locals(unsigned seed, std::size_t terms, int slots) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<std::vector<double>> locals(terms, std::vector<double>(static_cast<std::size_t>(slots)));
+  for (auto& l : locals)
+    for (double& v : l) v = unit(rng);
+  return locals;
+}
+
 ScatterMap build(const std::vector<std::vector<Entry>>& terms) {
   ScatterMap map;
   for (const auto& term : terms) {
@@ -172,13 +195,7 @@ TEST(ScatterMap, SplitAndStorageOrderGiveTheSameSums) {
 // entries; a term that differs in one coefficient bit, or in an accumulation offset, does not.
 TEST(ScatterMap, IdenticalTermsShareEntriesAndGiveTheSameSums) {
   const int n = 9;
-  std::vector<std::vector<Entry>> terms(n);
-  for (int t = 0; t < n; ++t) {
-    auto& term = terms[static_cast<std::size_t>(t)];
-    term.push_back({0, 2 * t, 0.5});
-    term.push_back({1, 2 * t + 1, -1.0});
-    if (t >= 1) term.push_back({2, 2 * t - 1, 2.0});  // adds to the previous term's entry
-  }
+  std::vector<std::vector<Entry>> terms = chained_terms(n);
   terms[5][1].coefficient = std::nextafter(-1.0, 0.0);  // one bit apart: its own entries
   terms[7][2].target = 2 * 7 - 2;                       // another accumulation offset
   std::vector<double> base(2 * n, 0.0);
@@ -189,11 +206,7 @@ TEST(ScatterMap, IdenticalTermsShareEntriesAndGiveTheSameSums) {
   EXPECT_EQ(map.contiguous_terms(), n);
   // Term 0 (no accumulation), 2 (a constant), 5 and 7 have their own; 1, 3, 4, 6, 8 alike.
   EXPECT_EQ(map.shared_terms(), 4);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<std::vector<double>> locals(terms.size(), std::vector<double>(3));
-  for (auto& l : locals)
-    for (double& v : l) v = unit(rng);
+  const auto locals = random_locals(3, terms.size(), 3);
   const std::vector<double> expected = reference(terms, locals, base);
   std::vector<double> out(base.size(), std::numeric_limits<double>::quiet_NaN());
   for (int t = 0; t < n; ++t) map.assign(t, locals[static_cast<std::size_t>(t)].data(), out.data());
@@ -257,11 +270,7 @@ TEST(ScatterMap, InterleavedTermsGiveTheSameSums) {
   EXPECT_EQ(map.contiguous_terms(), n);  // strided or contiguous, all without target reads
   EXPECT_TRUE(map.terms_independent());
   EXPECT_EQ(map.shared_terms(), 7);  // the eight interleaved read one; the ninth its own
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<std::vector<double>> locals(terms.size(), std::vector<double>(width));
-  for (auto& l : locals)
-    for (double& v : l) v = unit(rng);
+  const auto locals = random_locals(11, terms.size(), width);
   const std::vector<double> expected = reference(terms, locals, base);
   const auto original = [&](std::size_t i) {
     return static_cast<std::size_t>(first[static_cast<std::size_t>(order[i])]);
@@ -285,17 +294,13 @@ TEST(ScatterMap, InterleavedTermsGiveTheSameSums) {
   EXPECT_FALSE(map.assign4({1, 0, 2, 3}, local4, out.data()));
 }
 
-// Terms that add to the previous term's entry (entries written by two terms): interleaving
-// a batch keeps the sums right, whichever way assign4 then takes (or declines).
+// Terms that add to the previous term's entry (entries written by two terms), a batch of
+// them stored interleaved: the batch's first term adds to a term outside the run, so the four
+// no longer share one map and assign4 declines; assigned one by one (every fourth entry), in
+// term order, they give the plain accumulation's sums.
 TEST(ScatterMap, InterleavedTermsAddingToOthersGiveTheSameSums) {
   const int n = 6;
-  std::vector<std::vector<Entry>> terms(n);
-  for (int t = 0; t < n; ++t) {
-    auto& term = terms[static_cast<std::size_t>(t)];
-    term.push_back({0, 2 * t, 0.5});
-    term.push_back({1, 2 * t + 1, -1.0});
-    if (t >= 1) term.push_back({2, 2 * t - 1, 2.0});  // onto the previous term's entry
-  }
+  const std::vector<std::vector<Entry>> terms = chained_terms(n);
   const auto n_targets = static_cast<Index>(2 * n);
   const std::vector<double> base(static_cast<std::size_t>(n_targets), 0.0);
   ScatterMap map = build(terms);
@@ -307,21 +312,14 @@ TEST(ScatterMap, InterleavedTermsAddingToOthersGiveTheSameSums) {
   map.remap_targets(tide::sparse::positions_of(first));
   const std::array<int, 4> batch{1, 2, 3, 4};
   const std::vector<Index> order = store_interleaved(map, {batch}, {0, 5}, n_targets);
-  std::mt19937 rng(13);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<std::vector<double>> locals(terms.size(), std::vector<double>(3));
-  for (auto& l : locals)
-    for (double& v : l) v = unit(rng);
+  const auto locals = random_locals(13, terms.size(), 3);
   const std::vector<double> expected = reference(terms, locals, base);
   std::vector<double> out(base.size(), std::numeric_limits<double>::quiet_NaN());
-  // Term order: every first write before the additions onto it.
-  map.assign(0, locals[0].data(), out.data());
   alignas(32) double local4[12];
   const std::vector<double> l4 = interleave(batch, locals);
   std::copy(l4.begin(), l4.end(), local4);
-  if (!map.assign4(batch, local4, out.data()))
-    for (int t : batch) map.assign(t, locals[static_cast<std::size_t>(t)].data(), out.data());
-  map.assign(5, locals[5].data(), out.data());
+  EXPECT_FALSE(map.assign4(batch, local4, out.data()));
+  for (int t = 0; t < n; ++t) map.assign(t, locals[static_cast<std::size_t>(t)].data(), out.data());
   for (std::size_t i = 0; i < out.size(); ++i)
     EXPECT_DOUBLE_EQ(out[i], expected[static_cast<std::size_t>(first[static_cast<std::size_t>(order[i])])])
         << "entry " << i;

@@ -211,12 +211,13 @@ class ScatterMap {
   /// at local4[4 * source + l]), when the four read one term's entries (share_identical_terms:
   /// the interior nodes of a uniform mesh). Each entry's four values are one vector load.
   /// Stored interleaved (interleaved_first_write_order: entry j of terms[l] at
-  /// first + 4 j + l), they are stored as they are, one whole vector per entry, with the
-  /// accumulations that land on that entry added in registers first: each output is written
-  /// once, in sequence. Stored as four contiguous ranges, four entries of the four terms are
-  /// transposed in registers and stored as four runs, and the accumulations added afterwards,
-  /// lane by lane. Either way, the same sums as four assign() calls. Returns false, having
-  /// written nothing, when the terms do not qualify (the caller assigns them one by one).
+  /// first + 4 j + l) and adding only to their own entries, they are stored as they are, one
+  /// whole vector per entry, with the accumulations that land on that entry added in
+  /// registers first: each output is written once, in sequence. Stored as four contiguous
+  /// ranges, four entries of the four terms are transposed in registers and stored as four
+  /// runs, and the accumulations added afterwards, lane by lane. Either way, the same sums as
+  /// four assign() calls. Returns false, having written nothing, when the terms do not
+  /// qualify (the caller assigns them one by one).
   /// local4 must be 32-byte aligned.
   bool assign4(const std::array<int, 4>& terms, const double* local4, double* global) const {
     // Vectors of four doubles, and their unaligned form for the loads and stores (one 32-byte
@@ -262,29 +263,20 @@ class ScatterMap {
       }
       return true;
     }
-    if (!interleaved && !contiguous) return false;
+    if (!contiguous) return false;  // (interleaved with accumulations elsewhere: one by one)
     double* out[4];
-    if (interleaved) {  // accumulations elsewhere: stored first, added after, lane by lane
-      for (std::size_t l = 0; l < 4; ++l) out[l] = global + first + Index(l);
-      for (Index j = 0; j < n_first; ++j) {
-        V4 v;
-        load_entry(j, v);
-        *reinterpret_cast<V4u*>(out[0] + 4 * j) = v;
-      }
-    } else {
-      for (std::size_t l = 0; l < 4; ++l) out[l] = global + first_target_[term[l]];
-      Index j = 0;
-      for (; j + 4 <= n_first; j += 4) {
-        V4 entries[4], rows[4];
-        for (int q = 0; q < 4; ++q) load_entry(j + q, entries[q]);
-        detail::transpose4(entries[0], entries[1], entries[2], entries[3], rows);
-        for (int l = 0; l < 4; ++l) *reinterpret_cast<V4u*>(out[l] + j) = rows[l];
-      }
-      for (; j < n_first; ++j) {
-        V4 v;
-        load_entry(j, v);
-        for (int l = 0; l < 4; ++l) out[l][j] = v[l];
-      }
+    for (std::size_t l = 0; l < 4; ++l) out[l] = global + first_target_[term[l]];
+    Index j = 0;
+    for (; j + 4 <= n_first; j += 4) {
+      V4 entries[4], rows[4];
+      for (int q = 0; q < 4; ++q) load_entry(j + q, entries[q]);
+      detail::transpose4(entries[0], entries[1], entries[2], entries[3], rows);
+      for (int l = 0; l < 4; ++l) *reinterpret_cast<V4u*>(out[l] + j) = rows[l];
+    }
+    for (; j < n_first; ++j) {
+      V4 v;
+      load_entry(j, v);
+      for (int l = 0; l < 4; ++l) out[l][j] = v[l];
     }
     for (std::size_t l = 0; l < 4; ++l) {
       const Index shift = target_shift_[term[l]];
@@ -378,11 +370,13 @@ class ScatterMap {
     std::vector<Index> entries;
     for (std::size_t t = 0; t < firsts_.size(); ++t) {
       const Index mid = offsets_[t] + firsts_[t], end = offsets_[t + 1];
-      entries.clear();
-      for (Index k = offsets_[t]; k < end; ++k) entries.push_back(k);
-      std::stable_sort(entries.begin() + firsts_[t], entries.end(),
-                       [this](Index a, Index b) { return targets_[a] < targets_[b]; });
-      permute_term(t, entries);
+      if (!std::is_sorted(targets_.begin() + mid, targets_.begin() + end)) {
+        entries.clear();
+        for (Index k = offsets_[t]; k < end; ++k) entries.push_back(k);
+        std::stable_sort(entries.begin() + firsts_[t], entries.end(),
+                         [this](Index a, Index b) { return targets_[a] < targets_[b]; });
+        permute_term(t, entries);
+      }
       const Index first = first_target_[t], step = first_stride_[t];
       bool inside = first >= 0;
       for (Index k = mid; k < end && inside; ++k) {
