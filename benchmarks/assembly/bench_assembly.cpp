@@ -12,14 +12,20 @@
 /// alloc_counter.hpp), check_err (a baseline's largest difference from tide's values, relative
 /// to the largest entry: asserted once before it is timed), and for the setup the retained
 /// and peak heap bytes per nonzero. The ratios jac/g and hess/g come from one run's JSON
-/// (benchmarks/assembly/make_table.py).
+/// (benchmarks/assembly/make_table.py). A baseline (and tide's unbatched Jacobian) is timed
+/// in alternating pairs with tide's call, which gives its rows the counters speedup, tide_us
+/// and other_us (timed_pairs).
 ///
 /// Layer: benchmarks. Run through scripts/run-benchmarks.sh.
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
 
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <exception>
 #include <limits>
@@ -65,8 +71,19 @@ constexpr double kFdHessianTolerance = 1e-3;
 
 /// Tide: tide as set up (its own choice of node Hessian); TideSymDual2 / TideTaped: tide's
 /// Hessian with the node Hessian method forced, to show the choice; TideUnbatched: tide's
-/// Jacobian node by node for a problem that batches nodes (batch_nodes off), to show batching.
-enum class Impl { Tide, TideSymDual2, TideTaped, TideUnbatched, FiniteDifference, EigenFixed, EigenDynamic, Adolc };
+/// Jacobian node by node for a problem that batches nodes (batch_nodes off), to show batching;
+/// TideScaling: tide at 10^4 or 10^5 nodes in pairs with tide at 10^3, the linear-scaling target.
+enum class Impl {
+  Tide,
+  TideSymDual2,
+  TideTaped,
+  TideUnbatched,
+  TideScaling,
+  FiniteDifference,
+  EigenFixed,
+  EigenDynamic,
+  Adolc
+};
 enum class What { Setup, G, Jac, Hess };
 
 const char* impl_name(Impl i) {
@@ -75,6 +92,7 @@ const char* impl_name(Impl i) {
     case Impl::TideSymDual2: return "tide_symdual2";
     case Impl::TideTaped: return "tide_taped";
     case Impl::TideUnbatched: return "tide_unbatched";
+    case Impl::TideScaling: return "tide_scaling";
     case Impl::FiniteDifference: return "fd";
     case Impl::EigenFixed: return "eigen_fixed";
     case Impl::EigenDynamic: return "eigen_dynamic";
@@ -273,15 +291,35 @@ std::unique_ptr<AnyContext> g_context;
 std::string g_context_key;
 
 template <class P>
-Context<P>& context(Method m, int nodes) {
+Context<P>& context_in(std::unique_ptr<AnyContext>& slot, std::string& slot_key, Method m, int nodes) {
   const std::string key = std::string(problem_name<P>()) + "/" + to_string(m) + "/" + std::to_string(nodes);
-  if (key != g_context_key) {
-    g_context.reset();
-    g_context_key.clear();
-    g_context = std::make_unique<Context<P>>(m, nodes);
-    g_context_key = key;
+  if (key != slot_key) {
+    slot.reset();
+    slot_key.clear();
+    slot = std::make_unique<Context<P>>(m, nodes);
+    slot_key = key;
   }
-  return static_cast<Context<P>&>(*g_context);
+  return static_cast<Context<P>&>(*slot);
+}
+template <class P>
+Context<P>& context(Method m, int nodes) {
+  return context_in<P>(g_context, g_context_key, m, nodes);
+}
+
+/// The mesh size the linear-scaling target starts from, and its NLP (TideScaling rows; kept
+/// beside the current context: it is 1% of a 10^5-node one).
+constexpr int kScalingFromNodes = 1000;
+std::unique_ptr<AnyContext> g_scaling_reference;
+std::string g_scaling_reference_key;
+template <class P>
+Context<P>& scaling_reference(Method m) {
+  return context_in<P>(g_scaling_reference, g_scaling_reference_key, m, kScalingFromNodes);
+}
+void release_contexts() {
+  g_context.reset();
+  g_context_key.clear();
+  g_scaling_reference.reset();
+  g_scaling_reference_key.clear();
 }
 
 void set_common_counters(benchmark::State& state, int nodes, Index nnz, std::size_t allocations) {
@@ -337,40 +375,252 @@ void timed(benchmark::State& state, int nodes, Index nnz, F&& eval) {
   set_common_counters(state, nodes, nnz, after.allocations - before.allocations);
 }
 
+/// The median of `v` (reordered).
+double median(std::vector<double>& v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2 == 1) return *mid;
+  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
+
+/// Wall time of one call of f, in nanoseconds.
+template <class F>
+double wall_ns(F&& f) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  f();
+  benchmark::ClobberMemory();
+  return std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+}
+
+/// The times of a benchmark's rounds: each iteration runs every part once, in order (first,
+/// second, ..., first, second, ...); each part returns the nanoseconds it measured (so that it
+/// can leave work out of its time). times[i][k] = part i's time in round k.
+template <std::size_t N>
+struct RoundTimes {
+  std::array<std::vector<double>, N> ns;
+  std::size_t allocations = 0;  ///< heap allocations of all the rounds
+  /// Round by round, part i's time over part j's.
+  std::vector<double> ratio(std::size_t i, std::size_t j) const {
+    std::vector<double> r(ns[i].size());
+    for (std::size_t k = 0; k < r.size(); ++k) r[k] = ns[i][k] / ns[j][k];
+    return r;
+  }
+};
+template <class... Parts>
+RoundTimes<sizeof...(Parts)> time_rounds(benchmark::State& state, Parts&&... parts) {
+  RoundTimes<sizeof...(Parts)> times;
+  for (auto& v : times.ns) v.reserve(static_cast<std::size_t>(state.max_iterations));
+  const auto before = bench::alloc::now();
+  for (auto _ : state) {
+    std::size_t i = 0;
+    ((times.ns[i++].push_back(parts())), ...);
+  }
+  times.allocations = bench::alloc::now().allocations - before.allocations;
+  return times;
+}
+
+/// Times a comparison call by call, alternating: tide, other, tide, other, ... Each pair's
+/// ratio (other's wall time / tide's) is taken within a fraction of a second, so a slow phase
+/// of the machine (it lasts minutes here and slows everything by up to 1.8x) slows both
+/// calls of a pair alike; the speed-up reported is the median of the pairs' ratios. Each call
+/// starts with the other's data in the caches, as in an Ipopt iteration, where g, the
+/// Jacobian, the Hessian and the linear solver take turns.
+/// Counters: speedup, tide_us and other_us (medians per call, wall time), ns_per_nnz (of the
+/// other call) and allocs_per_eval (of both calls together: tide's are zero, checked by its
+/// own rows).
+template <class TideEval, class OtherEval>
+void timed_pairs(benchmark::State& state, int nodes, Index nnz, TideEval&& tide_eval,
+                 OtherEval&& other_eval) {
+  auto times = time_rounds(
+      state, [&] { return wall_ns(tide_eval); }, [&] { return wall_ns(other_eval); });
+  set_common_counters(state, nodes, nnz, times.allocations);
+  const double other = median(times.ns[1]);
+  state.counters["ns_per_nnz"] = other / static_cast<double>(nnz);
+  state.counters["other_us"] = other * 1e-3;
+  state.counters["tide_us"] = median(times.ns[0]) * 1e-3;
+  std::vector<double> speedup = times.ratio(1, 0);
+  state.counters["speedup"] = median(speedup);
+}
+
 /// Evaluates a baseline once, compares with tide's values (skips the benchmark with an
-/// error if they differ), then times it.
+/// error if they differ), then times it in pairs with tide's call (timed_pairs).
 template <class P, class B>
 void bench_baseline(benchmark::State& state, Context<P>& c, B& baseline, What w, double tol) {
   const int nodes = c.nlp.collocation_count();
   if (w == What::Jac) {
-    baseline.jacobian_values(c.x, c.jac);
-    const double err = relative_error(c.jac, c.ref_jac);
+    std::vector<double> out(c.jac.size());
+    baseline.jacobian_values(c.x, out);
+    const double err = relative_error(out, c.ref_jac);
     state.counters["check_err"] = err;
     if (!(err <= tol)) {
       state.SkipWithError(("Jacobian differs from tide's by " + std::to_string(err)).c_str());
       return;
     }
-    timed(state, nodes, c.nlp.jacobian_nonzeros(), [&] {
-      baseline.jacobian_values(c.x, c.jac);
-      benchmark::DoNotOptimize(c.jac.data());
-    });
+    timed_pairs(
+        state, nodes, c.nlp.jacobian_nonzeros(),
+        [&] {
+          c.nlp.jacobian_values(c.x, c.jac);
+          benchmark::DoNotOptimize(c.jac.data());
+        },
+        [&] {
+          baseline.jacobian_values(c.x, out);
+          benchmark::DoNotOptimize(out.data());
+        });
   } else {
-    baseline.hessian_values(c.x, c.sigma, c.lambda, c.hess);
-    const double err = relative_error(c.hess, c.ref_hess);
+    std::vector<double> out(c.hess.size());
+    baseline.hessian_values(c.x, c.sigma, c.lambda, out);
+    const double err = relative_error(out, c.ref_hess);
     state.counters["check_err"] = err;
     if (!(err <= tol)) {
       state.SkipWithError(("Hessian differs from tide's by " + std::to_string(err)).c_str());
       return;
     }
-    timed(state, nodes, c.nlp.hessian_nonzeros(), [&] {
-      baseline.hessian_values(c.x, c.sigma, c.lambda, c.hess);
-      benchmark::DoNotOptimize(c.hess.data());
-    });
+    timed_pairs(
+        state, nodes, c.nlp.hessian_nonzeros(),
+        [&] {
+          c.nlp.hessian_values(c.x, c.sigma, c.lambda, c.hess);
+          benchmark::DoNotOptimize(c.hess.data());
+        },
+        [&] {
+          baseline.hessian_values(c.x, c.sigma, c.lambda, out);
+          benchmark::DoNotOptimize(out.data());
+        });
   }
+}
+
+/// One evaluation of `w` (g, Jacobian or Hessian values) on a context's NLP at x (and lambda)
+/// into out, and what its cost is counted per (cost_units): constraint rows for g, nonzeros
+/// otherwise.
+template <class P>
+void evaluate(Context<P>& c, What w, std::span<const double> x, std::span<const double> lambda,
+              std::span<double> out) {
+  switch (w) {
+    case What::G: c.nlp.constraint_values(x, out); break;
+    case What::Jac: c.nlp.jacobian_values(x, out); break;
+    case What::Hess: c.nlp.hessian_values(x, c.sigma, lambda, out); break;
+    case What::Setup: return;  // bench_scaling builds NLPs itself
+  }
+  benchmark::DoNotOptimize(out.data());
+}
+template <class P>
+std::vector<double>& output_of(Context<P>& c, What w) {
+  return w == What::G ? c.g : w == What::Jac ? c.jac : c.hess;
+}
+template <class Nlp>
+Index cost_units(const Nlp& nlp, What w) {
+  switch (w) {
+    case What::G: return nlp.constraints();
+    case What::Jac: return nlp.jacobian_nonzeros();
+    case What::Hess: return nlp.hessian_nonzeros();
+    case What::Setup: return nlp.jacobian_nonzeros() + nlp.hessian_nonzeros();
+  }
+  return 0;
+}
+
+/// The linear-scaling target measured in rounds: `w` at 10^3 nodes repeated r = (units at
+/// `nodes`) / (units at 10^3) times, i.e. the same work, then the same r calls on r different
+/// copies of the inputs into r different outputs (the data volume of one call at `nodes`:
+/// the caches hold none of it), then `w` once at `nodes` nodes. The parts of a round are
+/// measured within seconds of each other (the machine's slow phases last minutes).
+/// Counters: flatness = the median over the rounds of (ns per unit at `nodes`) / (ns per unit
+/// at 10^3), the number the target bounds by 1 +- 0.25; flatness_same_volume = the same against
+/// the 10^3-node calls on the cold copies (how much of the deviation is the memory hierarchy
+/// rather than tide's work per unit); ns_per_nnz, from_ns_per_nnz (medians); from_repeats = r.
+/// Setups (no copies: each build allocates afresh) are timed without the NLPs' destruction,
+/// as tide's setup rows.
+template <class P>
+void bench_scaling(benchmark::State& state, Method m, int nodes, What w) {
+  using Nlp = tide::nlp::TranscribedNlp<P>;
+  double units = 0, from_units = 0;
+  int repeats = 1;
+  // Per round: ns at 10^3 (hot), ns at 10^3 (same volume; setup: none), ns at `nodes`.
+  std::vector<double> from_ns, cold_ns, at_ns;
+  if (w == What::Setup) {
+    release_contexts();  // as tide's setup rows: memory for the big builds
+    const P problem = make_problem<P>();
+    const Mesh mesh = mesh_for(m, nodes), from_mesh = mesh_for(m, kScalingFromNodes);
+    const auto guess = problem.guess();
+    // `count` builds on `on` (each destroyed untimed); their units to *units_of when given.
+    auto build = [&](const Mesh& on, int count, double* units_of) {
+      double ns = 0;
+      for (int k = 0; k < count; ++k) {
+        std::unique_ptr<Nlp> nlp;
+        ns += wall_ns([&] {
+          nlp = std::make_unique<Nlp>(problem, m, on, guess);
+          benchmark::DoNotOptimize(nlp.get());
+        });
+        if (units_of) *units_of = static_cast<double>(cost_units(*nlp, w));
+      }
+      return ns;
+    };
+    // One untimed build of each first, as the setup rows (docs/benchmarks.md, "Setup, cold
+    // and warm").
+    build(mesh, 1, &units);
+    build(from_mesh, 1, &from_units);
+    repeats = std::max(1, static_cast<int>(std::lround(units / from_units)));
+    auto times = time_rounds(
+        state, [&] { return build(from_mesh, repeats, nullptr); },
+        [&] { return build(mesh, 1, nullptr); });
+    from_ns = std::move(times.ns[0]);
+    at_ns = std::move(times.ns[1]);
+    state.counters["nodes"] = nodes;
+  } else {
+    Context<P>& from = scaling_reference<P>(m);
+    Context<P>& c = context<P>(m, nodes);
+    units = static_cast<double>(cost_units(c.nlp, w));
+    from_units = static_cast<double>(cost_units(from.nlp, w));
+    repeats = std::max(1, static_cast<int>(std::lround(units / from_units)));
+    // r copies of the 10^3-node inputs and outputs, one after the other.
+    const auto rep = static_cast<std::size_t>(repeats);
+    const std::size_t nx = from.x.size(), nl = from.lambda.size(), no = output_of(from, w).size();
+    std::vector<double> xs(rep * nx), lambdas(rep * nl), outs(rep * no);
+    for (std::size_t k = 0; k < rep; ++k) {
+      std::copy(from.x.begin(), from.x.end(), xs.begin() + static_cast<std::ptrdiff_t>(k * nx));
+      std::copy(from.lambda.begin(), from.lambda.end(),
+                lambdas.begin() + static_cast<std::ptrdiff_t>(k * nl));
+    }
+    auto copy = [](std::vector<double>& v, std::size_t k, std::size_t n) {
+      return std::span<double>(v).subspan(k * n, n);
+    };
+    auto times = time_rounds(
+        state,
+        [&] {
+          return wall_ns([&] {
+            for (int k = 0; k < repeats; ++k) evaluate(from, w, from.x, from.lambda, output_of(from, w));
+          });
+        },
+        [&] {
+          return wall_ns([&] {
+            for (std::size_t k = 0; k < rep; ++k)
+              evaluate(from, w, copy(xs, k, nx), copy(lambdas, k, nl), copy(outs, k, no));
+          });
+        },
+        [&] { return wall_ns([&] { evaluate(c, w, c.x, c.lambda, output_of(c, w)); }); });
+    from_ns = std::move(times.ns[0]);
+    cold_ns = std::move(times.ns[1]);
+    at_ns = std::move(times.ns[2]);
+    state.counters["nodes"] = c.nlp.collocation_count();
+  }
+  // Per round: (t_nodes / units) / (t_from / (r from_units)).
+  const double per_unit = static_cast<double>(repeats) * from_units / units;
+  auto flatness = [&](const std::vector<double>& reference) {
+    std::vector<double> r(at_ns.size());
+    for (std::size_t k = 0; k < r.size(); ++k) r[k] = at_ns[k] / reference[k] * per_unit;
+    return median(r);
+  };
+  state.counters["nnz"] = units;
+  state.counters["from_repeats"] = repeats;
+  state.counters["flatness"] = flatness(from_ns);
+  if (!cold_ns.empty()) state.counters["flatness_same_volume"] = flatness(cold_ns);
+  state.counters["ns_per_nnz"] = median(at_ns) / units;
+  state.counters["from_ns_per_nnz"] = median(from_ns) / (repeats * from_units);
 }
 
 template <class P>
 void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl impl, What w) {
+  if (impl == Impl::TideScaling) return bench_scaling<P>(state, m, nodes, w);
   if (w == What::Setup) return bench_setup<P>(state, m, nodes);
   Context<P>& c = context<P>(m, nodes);
   const int n_nodes = c.nlp.collocation_count();
@@ -443,7 +693,8 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
         state.SkipWithError("the unbatched NLP has another Jacobian structure");
         return;
       }
-      plain.jacobian_values(c.x, c.jac);
+      std::vector<double> out(c.jac.size());
+      plain.jacobian_values(c.x, out);
       // The two may store the entries in different orders (batches stored interleaved):
       // compare entry (row, col) with entry (row, col).
       const std::vector<Index> position = same_entries(plain, c.nlp);
@@ -451,18 +702,24 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
         state.SkipWithError("the unbatched NLP has other Jacobian entries");
         return;
       }
-      std::vector<double> in_tide_order(c.jac.size());
-      for (std::size_t k = 0; k < c.jac.size(); ++k)
-        in_tide_order[static_cast<std::size_t>(position[k])] = c.jac[k];
+      std::vector<double> in_tide_order(out.size());
+      for (std::size_t k = 0; k < out.size(); ++k)
+        in_tide_order[static_cast<std::size_t>(position[k])] = out[k];
       const double err = relative_error(in_tide_order, c.ref_jac);
       if (err > 1e-12) {
         state.SkipWithError(("unbatched Jacobian differs by " + std::to_string(err)).c_str());
         return;
       }
-      timed(state, n_nodes, plain.jacobian_nonzeros(), [&] {
-        plain.jacobian_values(c.x, c.jac);
-        benchmark::DoNotOptimize(c.jac.data());
-      });
+      timed_pairs(
+          state, n_nodes, plain.jacobian_nonzeros(),
+          [&] {
+            c.nlp.jacobian_values(c.x, c.jac);
+            benchmark::DoNotOptimize(c.jac.data());
+          },
+          [&] {
+            plain.jacobian_values(c.x, out);
+            benchmark::DoNotOptimize(out.data());
+          });
       state.counters["check_err"] = err;
       return;
     }
@@ -506,8 +763,7 @@ void bench_eval(benchmark::State& state, Method m, int nodes, Impl impl, What w)
   try {
     bench_eval_unguarded<P>(state, m, nodes, impl, w);
   } catch (const std::exception& e) {
-    g_context.reset();
-    g_context_key.clear();
+    release_contexts();
     state.SkipWithError(e.what());
   }
 }
@@ -542,17 +798,25 @@ void register_problem(int max_nodes = 100000) {
         const std::string name = std::string(problem_name<P>()) + "/" + to_string(m) + "/" + impl_name(impl) +
                                  "/" + what_name(w) + "/" + std::to_string(nodes);
         auto* b = benchmark::RegisterBenchmark(name.c_str(), bench_eval<P>, m, nodes, impl, w)
-                      ->Unit(benchmark::kMicrosecond)
-                      ->MinTime(min_time);
+                      ->Unit(benchmark::kMicrosecond);
         // Setup is timed warm, as a co-design loop rebuilds NLPs: one untimed build first, so
         // that a single timed call (10^5 nodes) does not pay the kernel's first touch of every
         // page alone (docs/benchmarks.md, "Setup, cold and warm").
-        if (w == What::Setup) b->MinWarmUpTime(0.01);
+        if (w == What::Setup && impl != Impl::TideScaling) b->MinWarmUpTime(0.01);
         // tide's own rows, the denominators of every ratio and the ns/nnz of the flatness
         // target, are the median of 3 repetitions: robust to a slow phase of the machine in
         // one of them (the one-call setups at 10^5 nodes excepted: 5 s each).
         const bool tide_row = impl == Impl::Tide || impl == Impl::TideSymDual2 || impl == Impl::TideTaped;
         if (tide_row && !(w == What::Setup && nodes >= 100000)) b->Repetitions(3);
+        // Scaling rounds: enough of them for a median (a 10^5-node setup round takes ~10 s).
+        if (impl == Impl::TideScaling) {
+          if (w == What::Setup)
+            b->Iterations(nodes >= 100000 ? 3 : 5);
+          else
+            b->MinTime(0.5);
+        } else {
+          b->MinTime(min_time);
+        }
       };
       add(Impl::Tide, What::Setup);
       add(Impl::Tide, What::G);
@@ -561,6 +825,8 @@ void register_problem(int max_nodes = 100000) {
       add(Impl::TideSymDual2, What::Hess);
       add(Impl::TideTaped, What::Hess);
       if constexpr (tide::ocp::batch_nodes_of<P>) add(Impl::TideUnbatched, What::Jac);
+      if (nodes > kScalingFromNodes)
+        for (What w : {What::Setup, What::G, What::Jac, What::Hess}) add(Impl::TideScaling, w);
       for (Impl b : baselines) {
         add(b, What::Jac);
         add(b, What::Hess);
@@ -596,6 +862,6 @@ int main(int argc, char** argv) {
   );
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  g_context.reset();
+  release_contexts();
   return 0;
 }

@@ -4,11 +4,15 @@ into the markdown tables of docs/benchmarks.md (assembly section).
 
 Usage: make_table.py ASSEMBLY_JSON [DUAL_JSON]   (writes markdown to stdout)
 
-Python 3 standard library only. Times are CPU times per call. When the run has repetitions,
-the median aggregate is used. All ratios are computed from the one JSON file, i.e. from
-measurements of the same run.
+Python 3 standard library only. Times of tide's own rows are CPU times per call (the median
+of the repetitions where a benchmark was repeated). A baseline's row (and tide's unbatched
+Jacobian) was timed in alternating pairs of calls with tide's (bench_assembly.cpp,
+timed_pairs): its time is the median wall time per call (counter other_us) and tide's
+speed-up over it is the median of the pairs' ratios (counter speedup), so a slow phase of the
+machine hits both sides of each ratio. All numbers come from the one JSON file.
 """
 import json
+import re
 import sys
 
 METHODS = ["trapezoidal", "hermite-simpson", "radau"]
@@ -31,12 +35,17 @@ def load(path):
                 continue
         elif b.get("run_type") == "aggregate":
             continue
+        # The key: the name without Google Benchmark's options (/min_time:..., /iterations:...).
+        name = re.sub(r"(/[a-z_]+:[^/]*)+$", "", name)
         if b.get("error_occurred"):
-            rows[name.split("/min_time")[0]] = {"error": b.get("error_message", "error")}
+            rows[name] = {"error": b.get("error_message", "error")}
             continue
         rec = dict(b)
         rec["cpu_us"] = b["cpu_time"] * TO_US[b.get("time_unit", "ns")]
-        rows[name.split("/min_time")[0]] = rec
+        # A paired row's own time is its median per call, not the pair's CPU time.
+        if "other_us" in b:
+            rec["cpu_us"] = b["other_us"]
+        rows[name] = rec
     return data.get("context", {}), rows
 
 
@@ -81,6 +90,10 @@ def main():
     def c(p, m, impl, what, n, key):
         r = get(p, m, impl, what, n)
         return None if r is None or "error" in r else r.get(key)
+
+    def speedup(p, m, impl, what, n):
+        """tide's speed-up over a paired row: the median of its pairs' ratios."""
+        return c(p, m, impl, what, n, "speedup")
 
     # ---- tide: times, ratios, ns per nonzero, memory, allocations -------------------------
     w("### tide: time per call, ratios to one g evaluation, cost per nonzero")
@@ -136,14 +149,18 @@ def main():
     if batched_rows:
         w("### tide: the Jacobian four nodes per pass (Dual<Pack4, P>) and node by node, same run")
         w("")
+        w("Timed in alternating pairs (wall time, medians per call): node by node / batched is "
+          "the median of the pairs' ratios.")
+        w("")
         w("| problem | method | nodes | batched (tide) | node by node | node by node / batched | "
           "nodes sharing a scatter map | nodes stored interleaved |")
         w("|---|---|---:|---:|---:|---:|---:|---:|")
         for p, m, n in batched_rows:
-            a, b = t(p, m, "tide", "jac", n), t(p, m, "tide_unbatched", "jac", n)
+            a = c(p, m, "tide_unbatched", "jac", n, "tide_us")
+            b = t(p, m, "tide_unbatched", "jac", n)
             w("| %s | %s | %d | %s | %s | %s | %s | %s |" % (
                 p, m, int(c(p, m, "tide", "g", n, "nodes") or n), fmt_time(a), fmt_time(b),
-                fmt(b / a if a and b else None, 2),
+                fmt(speedup(p, m, "tide_unbatched", "jac", n), 2),
                 fmt(c(p, m, "tide", "jac", n, "jac_shared_nodes"), 0),
                 fmt(c(p, m, "tide", "jac", n, "jac_interleaved_nodes"), 0)))
         w("")
@@ -169,6 +186,10 @@ def main():
     w("### Baselines on the same NLP and patterns: time per call and tide's speed-up "
       "(baseline time / tide time)")
     w("")
+    w("Each baseline was timed in alternating pairs of calls with tide's (tide, baseline, tide, "
+      "...): its time is the median wall time per call, the speed-up the median of the pairs' "
+      "ratios. The tide column is tide's own row (CPU time, median of 3 repetitions).")
+    w("")
     for what, label in (("jac", "Jacobian"), ("hess", "Hessian of the Lagrangian")):
         w("%s:" % label)
         w("")
@@ -190,7 +211,8 @@ def main():
                         elif "error" in r:
                             cells.append("error: " + r["error"])
                         else:
-                            cells.append("%s (%.1fx)" % (fmt_time(r["cpu_us"]), r["cpu_us"] / tt))
+                            x = r.get("speedup", r["cpu_us"] / tt)
+                            cells.append("%s (%.1fx)" % (fmt_time(r["cpu_us"]), x))
                     allocs = ", ".join(fmt(c(p, m, b, what, n, "allocs_per_eval"), 0)
                                        for b, _ in BASELINES)
                     w("| %s | %s | %d | %s | %s | %s |" % (p, m, n, fmt_time(tt), " | ".join(cells),
@@ -199,10 +221,17 @@ def main():
 
     # ---- scaling ---------------------------------------------------------------------------
     big = [n for n in sizes if n >= 1000]
-    w("### Linear scaling: ns per nonzero (and setup bytes per nonzero) from %s to %s nodes, "
-      "largest deviation from the value at %s nodes" % (big[0] if big else "-",
-                                                      big[-1] if big else "-",
-                                                      big[0] if big else "-"))
+    w("### Linear scaling: ns per nonzero from %s to %s nodes (setup bytes per nonzero), "
+      "deviation from the value at %s nodes" % (big[0] if big else "-", big[-1] if big else "-",
+                                               big[0] if big else "-"))
+    w("")
+    w("Measured in rounds (tide_scaling rows): the evaluation at %s nodes repeated to the same "
+      "work, the same on as many cold copies of its inputs and outputs (the data volume of the "
+      "larger mesh), and the evaluation on the larger mesh, one after the other; deviation = "
+      "median over the rounds. Cells: ns per nonzero (g: per row) at each size, the deviation "
+      "(the target bounds it by 25%%), and the deviation against the same data volume (what is "
+      "left when the caches hold neither side). Retained bytes: from the setup rows." %
+      (big[0] if big else "-"))
     w("")
     w("| problem | method | setup ns/nnz | g ns/row | jac ns/nnz | hess ns/nnz | retained bytes/nnz |")
     w("|---|---|---|---|---|---|---|")
@@ -212,6 +241,22 @@ def main():
             cells = []
             for what, key in (("setup", "ns_per_nnz"), ("g", "ns_per_nnz"), ("jac", "ns_per_nnz"),
                               ("hess", "ns_per_nnz"), ("setup", "retained_bytes_per_nnz")):
+                if key == "ns_per_nnz":
+                    larger = [n for n in big[1:] if c(p, m, "tide_scaling", what, n, "flatness")]
+                    if not larger:
+                        cells.append("-")
+                        continue
+                    dev = [c(p, m, "tide_scaling", what, n, "flatness") - 1 for n in larger]
+                    same = [c(p, m, "tide_scaling", what, n, "flatness_same_volume") for n in larger]
+                    scaling[(p, m, what, key)] = max(abs(d) for d in dev)
+                    vals = [c(p, m, "tide_scaling", what, larger[0], "from_ns_per_nnz")] + \
+                        [c(p, m, "tide_scaling", what, n, "ns_per_nnz") for n in larger]
+                    cell = "%s (%s" % (" / ".join(fmt(v, 2) for v in vals),
+                                       " / ".join("%+.0f%%" % (100 * d) for d in dev))
+                    if all(v is not None for v in same):
+                        cell += "; same volume " + " / ".join("%+.0f%%" % (100 * (v - 1)) for v in same)
+                    cells.append(cell + ")")
+                    continue
                 vals = [c(p, m, "tide", what, n, key) for n in big]
                 vals = [v for v in vals if v is not None]
                 if len(vals) < 2:
@@ -242,8 +287,9 @@ def main():
                     for b, need in (("adolc", 5), ("eigen_fixed", 2), ("eigen_dynamic", 2)):
                         bt = t(p, m, b, what, n)
                         if bt is not None:
+                            x = c(p, m, b, what, n, "speedup") or bt / tt
                             checks.append(("%s: >= %dx faster than %s" % (what, need, b),
-                                           "%s %s %d" % (p, m, n), bt / tt, bt / tt >= need))
+                                           "%s %s %d" % (p, m, n), x, x >= need))
                 for what in ("g", "jac", "hess"):
                     a = c(p, m, "tide", what, n, "allocs_per_eval")
                     if a is not None:
