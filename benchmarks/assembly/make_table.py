@@ -228,10 +228,11 @@ def main():
     w("Measured in rounds (tide_scaling rows): the evaluation at %s nodes repeated to the same "
       "work, the same on as many cold copies of its inputs and outputs (the data volume of the "
       "larger mesh), and the evaluation on the larger mesh, one after the other; deviation = "
-      "median over the rounds. Cells: ns per nonzero (g: per row) at each size, the deviation "
+      "median over the rounds. Cells: ns per nonzero (g: per row) at %s nodes -> at the larger "
+      "mesh, in that mesh's rounds, for each larger mesh; the deviation "
       "(the target bounds it by 25%%), and the deviation against the same data volume (what is "
-      "left when the caches hold neither side). Retained bytes: from the setup rows." %
-      (big[0] if big else "-"))
+      "left when the caches hold neither side's inputs and outputs). Retained bytes: from the "
+      "setup rows." % (big[0] if big else "-", big[0] if big else "-"))
     w("")
     w("| problem | method | setup ns/nnz | g ns/row | jac ns/nnz | hess ns/nnz | retained bytes/nnz |")
     w("|---|---|---|---|---|---|---|")
@@ -249,9 +250,11 @@ def main():
                     dev = [c(p, m, "tide_scaling", what, n, "flatness") - 1 for n in larger]
                     same = [c(p, m, "tide_scaling", what, n, "flatness_same_volume") for n in larger]
                     scaling[(p, m, what, key)] = max(abs(d) for d in dev)
-                    vals = [c(p, m, "tide_scaling", what, larger[0], "from_ns_per_nnz")] + \
-                        [c(p, m, "tide_scaling", what, n, "ns_per_nnz") for n in larger]
-                    cell = "%s (%s" % (" / ".join(fmt(v, 2) for v in vals),
+                    # Each larger mesh against its own rounds' 10^3-node calls.
+                    vals = ["%s -> %s" % (fmt(c(p, m, "tide_scaling", what, n, "from_ns_per_nnz"), 2),
+                                          fmt(c(p, m, "tide_scaling", what, n, "ns_per_nnz"), 2))
+                            for n in larger]
+                    cell = "%s (%s" % (" / ".join(vals),
                                        " / ".join("%+.0f%%" % (100 * d) for d in dev))
                     if all(v is not None for v in same):
                         cell += "; same volume " + " / ".join("%+.0f%%" % (100 * (v - 1)) for v in same)

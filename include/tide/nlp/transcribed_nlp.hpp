@@ -139,11 +139,20 @@ class TranscribedNlp {
 
   void constraint_values(std::span<const double> xs, std::span<double> g) {
     const double* x = unscale(xs);
-    for (Index r = 0; r < m_; ++r) g[r] = 0;
-    // Linear part of the defects.
-    for (std::size_t e = 0; e < structure_.defects.size(); ++e)
-      for (auto [pt, a] : structure_.defects[e].states)
-        for (int k = 0; k < nx; ++k) g[e * nx + k] += a * x[layout_.x(pt) + k];
+    // Linear part of the defects, the defect rows' first writes (one pass over the flat
+    // terms: the per-defect vectors of Structure are scattered over the heap, which cost
+    // +30% per row at 10^5 nodes, docs/benchmarks.md), then the other rows zeroed.
+    const Index n_defects = static_cast<Index>(defect_state_begin_.size()) - 1;
+    for (Index e = 0; e < n_defects; ++e) {
+      double* ge = g.data() + e * nx;
+      for (int k = 0; k < nx; ++k) ge[k] = 0;
+      for (Index j = defect_state_begin_[e]; j < defect_state_begin_[e + 1]; ++j) {
+        const double a = defect_state_coef_[j];
+        const double* xj = x + defect_state_x_[j];
+        for (int k = 0; k < nx; ++k) ge[k] += a * xj[k];
+      }
+    }
+    for (Index r = n_defects * nx; r < m_; ++r) g[r] = 0;
     std::array<double, W> z;
     std::array<double, nout> out;
     for (int ci = 0; ci < collocation_count(); ++ci) {
@@ -915,6 +924,15 @@ class TranscribedNlp {
         TIDE_ASSERT(ci_of_point[pt] >= 0);
         per_node[ci_of_point[pt]].emplace_back(static_cast<int>(e), b);
       }
+    // The state terms of the defects, flat (constraint_values reads them in one stream).
+    defect_state_begin_.assign(1, 0);
+    for (const auto& defect : structure_.defects) {
+      for (auto [pt, a] : defect.states) {
+        defect_state_x_.push_back(layout_.x(pt));
+        defect_state_coef_.push_back(a);
+      }
+      defect_state_begin_.push_back(static_cast<Index>(defect_state_x_.size()));
+    }
     node_defect_offset_.push_back(0);
     for (auto& list : per_node) {
       node_defects_.insert(node_defects_.end(), list.begin(), list.end());
@@ -1367,6 +1385,10 @@ class TranscribedNlp {
   std::array<Index, Wb> boundary_globals_{};
   std::vector<std::pair<int, double>> node_defects_;  // (defect, coefficient) per node
   std::vector<Index> node_defect_offset_;
+  // Defect e's state terms: x offsets and coefficients at defect_state_begin_[e] ..
+  // defect_state_begin_[e + 1] (Structure::defects flattened).
+  std::vector<Index> defect_state_begin_, defect_state_x_;
+  std::vector<double> defect_state_coef_;
 
   std::vector<double> var_scale_, row_scale_, x_lower_, x_upper_, g_lower_, g_upper_, initial_;
   std::vector<double> scratch_x_;
