@@ -72,13 +72,15 @@ constexpr double kFdHessianTolerance = 1e-3;
 /// Tide: tide as set up (its own choice of node Hessian); TideSymDual2 / TideTaped: tide's
 /// Hessian with the node Hessian method forced, to show the choice; TideUnbatched: tide's
 /// Jacobian node by node for a problem that batches nodes (batch_nodes off), to show batching;
-/// TideScaling: tide at 10^4 or 10^5 nodes in pairs with tide at 10^3, the linear-scaling target.
+/// TideScaling: tide at 10^4 or 10^5 nodes in rounds with tide at 10^3, the linear-scaling
+/// target; TideVsG: tide's Jacobian or Hessian in pairs with its g, the ratios jac/g and hess/g.
 enum class Impl {
   Tide,
   TideSymDual2,
   TideTaped,
   TideUnbatched,
   TideScaling,
+  TideVsG,
   FiniteDifference,
   EigenFixed,
   EigenDynamic,
@@ -93,6 +95,7 @@ const char* impl_name(Impl i) {
     case Impl::TideTaped: return "tide_taped";
     case Impl::TideUnbatched: return "tide_unbatched";
     case Impl::TideScaling: return "tide_scaling";
+    case Impl::TideVsG: return "tide_vs_g";
     case Impl::FiniteDifference: return "fd";
     case Impl::EigenFixed: return "eigen_fixed";
     case Impl::EigenDynamic: return "eigen_dynamic";
@@ -723,6 +726,12 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
       state.counters["check_err"] = err;
       return;
     }
+    case Impl::TideVsG:
+      // "tide" of the pair is g, the other the Jacobian or the Hessian: speedup = jac/g, hess/g.
+      timed_pairs(
+          state, n_nodes, cost_units(c.nlp, w), [&] { evaluate(c, What::G, c.x, c.lambda, c.g); },
+          [&] { evaluate(c, w, c.x, c.lambda, output_of(c, w)); });
+      return;
     case Impl::FiniteDifference:
       if (!c.fd) c.fd = std::make_unique<bench::FiniteDifferenceBaseline<P>>(c.node_assembly());
       return bench_baseline(state, c, *c.fd, w,
@@ -809,13 +818,17 @@ void register_problem(int max_nodes = 100000) {
         const bool tide_row = impl == Impl::Tide || impl == Impl::TideSymDual2 || impl == Impl::TideTaped;
         if (tide_row && !(w == What::Setup && nodes >= 100000)) b->Repetitions(3);
         // Scaling rounds: enough of them for a median (a 10^5-node setup round takes ~10 s).
+        // Pairs (every row that is not tide's own): at 10^5 nodes 0.5 s of them, so that a
+        // median of several pairs is taken wherever a pair lasts less (one call of a slow
+        // baseline there takes seconds: one pair).
+        const bool paired = !tide_row && impl != Impl::TideScaling;
         if (impl == Impl::TideScaling) {
           if (w == What::Setup)
             b->Iterations(nodes >= 100000 ? 3 : 5);
           else
-            b->MinTime(0.5);
+            b->MinTime(1.0);
         } else {
-          b->MinTime(min_time);
+          b->MinTime(paired && nodes >= 100000 ? 0.5 : min_time);
         }
       };
       add(Impl::Tide, What::Setup);
@@ -825,6 +838,8 @@ void register_problem(int max_nodes = 100000) {
       add(Impl::TideSymDual2, What::Hess);
       add(Impl::TideTaped, What::Hess);
       if constexpr (tide::ocp::batch_nodes_of<P>) add(Impl::TideUnbatched, What::Jac);
+      add(Impl::TideVsG, What::Jac);
+      add(Impl::TideVsG, What::Hess);
       if (nodes > kScalingFromNodes)
         for (What w : {What::Setup, What::G, What::Jac, What::Hess}) add(Impl::TideScaling, w);
       for (Impl b : baselines) {

@@ -91,12 +91,24 @@ def main():
         r = get(p, m, impl, what, n)
         return None if r is None or "error" in r else r.get(key)
 
+    def ratio_to_g(p, m, n, what, tt, g):
+        """jac/g or hess/g: from the pairs of tide_vs_g when the run has them, else from
+        tide's own rows."""
+        r = c(p, m, "tide_vs_g", what, n, "speedup")
+        if r is not None:
+            return r
+        return tt / g if tt and g else None
+
     def speedup(p, m, impl, what, n):
         """tide's speed-up over a paired row: the median of its pairs' ratios."""
         return c(p, m, impl, what, n, "speedup")
 
     # ---- tide: times, ratios, ns per nonzero, memory, allocations -------------------------
     w("### tide: time per call, ratios to one g evaluation, cost per nonzero")
+    w("")
+    w("Times: tide's own rows (CPU time, median of 3 repetitions). jac/g and hess/g: timed in "
+      "alternating pairs of a g call and a Jacobian (Hessian) call (rows tide_vs_g), the "
+      "median of the pairs' ratios.")
     w("")
     w("| problem | method | nodes | setup | g | Jacobian | Hessian | jac/g | hess/g | "
       "ns/nnz jac | ns/nnz hess | setup bytes/nnz (retained / peak) | allocs per eval g/jac/hess |")
@@ -110,12 +122,13 @@ def main():
                 j = t(p, m, "tide", "jac", n)
                 h = t(p, m, "tide", "hess", n)
                 s = t(p, m, "tide", "setup", n)
+                jg, hg = ratio_to_g(p, m, n, "jac", j, g), ratio_to_g(p, m, n, "hess", h, g)
                 allocs = "/".join(fmt(c(p, m, "tide", x, n, "allocs_per_eval"), 0)
                                   for x in ("g", "jac", "hess"))
                 w("| %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s | %s |" % (
                     p, m, int(c(p, m, "tide", "g", n, "nodes") or n), fmt_time(s), fmt_time(g),
                     fmt_time(j), fmt_time(h),
-                    fmt(j / g if j and g else None), fmt(h / g if h and g else None),
+                    fmt(jg), fmt(hg),
                     fmt(c(p, m, "tide", "jac", n, "ns_per_nnz"), 2),
                     fmt(c(p, m, "tide", "hess", n, "ns_per_nnz"), 1),
                     fmt(c(p, m, "tide", "setup", n, "retained_bytes_per_nnz"), 0),
@@ -284,8 +297,9 @@ def main():
                     continue
                 j, h = t(p, m, "tide", "jac", n), t(p, m, "tide", "hess", n)
                 if n >= 1000:
-                    checks.append(("jac/g <= 4", "%s %s %d" % (p, m, n), j / g, j / g <= 4))
-                    checks.append(("hess/g <= 20", "%s %s %d" % (p, m, n), h / g, h / g <= 20))
+                    jg, hg = ratio_to_g(p, m, n, "jac", j, g), ratio_to_g(p, m, n, "hess", h, g)
+                    checks.append(("jac/g <= 4", "%s %s %d" % (p, m, n), jg, jg <= 4))
+                    checks.append(("hess/g <= 20", "%s %s %d" % (p, m, n), hg, hg <= 20))
                 for what, tt in (("jac", j), ("hess", h)):
                     for b, need in (("adolc", 5), ("eigen_fixed", 2), ("eigen_dynamic", 2)):
                         bt = t(p, m, b, what, n)
