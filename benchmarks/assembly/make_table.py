@@ -284,6 +284,26 @@ def main():
                                                100 * max((v / vals[0] - 1 for v in vals), key=abs)))
             w("| %s | %s | %s |" % (p, m, " | ".join(cells)))
     w("")
+    same_volume = {}
+    for p in problems:
+        for m in METHODS:
+            for what in ("g", "jac", "hess"):
+                for n in big[1:]:
+                    v = c(p, m, "tide_scaling", what, n, "flatness_same_volume")
+                    if v is not None:
+                        key = (p, m, what)
+                        same_volume[key] = max(same_volume.get(key, 0), abs(v - 1))
+    if same_volume:
+        parts = []
+        for what in ("g", "jac", "hess"):
+            devs = [d for (p, m, wh), d in same_volume.items() if wh == what]
+            if devs:
+                parts.append("%s %d of %d (largest %.0f%%)" % (
+                    what, sum(d <= 0.25 for d in devs), len(devs), 100 * max(devs)))
+        w("Against the same data volume (not a target of its own: it shows how much of a "
+          "deviation is the memory hierarchy), the deviation is within 25%% in: %s." %
+          "; ".join(parts))
+        w("")
 
     # ---- targets ---------------------------------------------------------------------------
     w("### Targets of issue 3, checked on this run")
