@@ -11,10 +11,13 @@
 /// Counters: nodes, nnz, ns_per_nnz, allocs_per_eval (heap allocations per call, from
 /// alloc_counter.hpp), check_err (a baseline's largest difference from tide's values, relative
 /// to the largest entry: asserted once before it is timed), and for the setup the retained
-/// and peak heap bytes per nonzero. The ratios jac/g and hess/g come from one run's JSON
-/// (benchmarks/assembly/make_table.py). A baseline (and tide's unbatched Jacobian) is timed
-/// in alternating pairs with tide's call, which gives its rows the counters speedup, tide_us
-/// and other_us (timed_pairs).
+/// and peak heap bytes per nonzero. Every ratio of the targets is measured call by call, so
+/// that the machine's slow phases hit both sides: a baseline (and tide's unbatched Jacobian)
+/// in alternating pairs with tide's call, tide's Jacobian and Hessian in pairs with its g
+/// (rows tide_vs_g: jac/g, hess/g), with the counters speedup, tide_us and other_us
+/// (timed_pairs); the linear-scaling target in rounds against 10^3-node calls of the same
+/// work (rows tide_scaling: flatness, flatness_same_volume; bench_scaling). The tables:
+/// benchmarks/assembly/make_table.py.
 ///
 /// Layer: benchmarks. Run through scripts/run-benchmarks.sh.
 #include <benchmark/benchmark.h>
