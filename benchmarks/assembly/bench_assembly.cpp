@@ -815,9 +815,9 @@ void register_problem(int max_nodes = 100000) {
         // that a single timed call (10^5 nodes) does not pay the kernel's first touch of every
         // page alone (docs/benchmarks.md, "Setup, cold and warm").
         if (w == What::Setup && impl != Impl::TideScaling) b->MinWarmUpTime(0.01);
-        // tide's own rows, the denominators of every ratio and the ns/nnz of the flatness
-        // target, are the median of 3 repetitions: robust to a slow phase of the machine in
-        // one of them (the one-call setups at 10^5 nodes excepted: 5 s each).
+        // tide's own rows (the times of the tables; the targets' ratios come from the pairs
+        // and rounds) are the median of 3 repetitions: robust to a slow phase of the machine
+        // in one of them (the one-call setups at 10^5 nodes excepted: seconds each).
         const bool tide_row = impl == Impl::Tide || impl == Impl::TideSymDual2 || impl == Impl::TideTaped;
         if (tide_row && !(w == What::Setup && nodes >= 100000)) b->Repetitions(3);
         // Scaling rounds: enough of them for a median (a 10^5-node setup round takes ~10 s).
