@@ -381,6 +381,35 @@ void timed(benchmark::State& state, int nodes, Index nnz, F&& eval) {
   set_common_counters(state, nodes, nnz, after.allocations - before.allocations);
 }
 
+/// One evaluation of `w` (g, Jacobian or Hessian values) on a context's NLP at x (and lambda)
+/// into out, and what its cost is counted per (cost_units): constraint rows for g, nonzeros
+/// otherwise.
+template <class P>
+void evaluate(Context<P>& c, What w, std::span<const double> x, std::span<const double> lambda,
+              std::span<double> out) {
+  switch (w) {
+    case What::G: c.nlp.constraint_values(x, out); break;
+    case What::Jac: c.nlp.jacobian_values(x, out); break;
+    case What::Hess: c.nlp.hessian_values(x, c.sigma, lambda, out); break;
+    case What::Setup: return;  // bench_scaling builds NLPs itself
+  }
+  benchmark::DoNotOptimize(out.data());
+}
+template <class P>
+std::vector<double>& output_of(Context<P>& c, What w) {
+  return w == What::G ? c.g : w == What::Jac ? c.jac : c.hess;
+}
+template <class Nlp>
+Index cost_units(const Nlp& nlp, What w) {
+  switch (w) {
+    case What::G: return nlp.constraints();
+    case What::Jac: return nlp.jacobian_nonzeros();
+    case What::Hess: return nlp.hessian_nonzeros();
+    case What::Setup: return nlp.jacobian_nonzeros() + nlp.hessian_nonzeros();
+  }
+  return 0;
+}
+
 /// The median of `v` (reordered).
 double median(std::vector<double>& v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -465,11 +494,7 @@ void bench_baseline(benchmark::State& state, Context<P>& c, B& baseline, What w,
       return;
     }
     timed_pairs(
-        state, nodes, c.nlp.jacobian_nonzeros(),
-        [&] {
-          c.nlp.jacobian_values(c.x, c.jac);
-          benchmark::DoNotOptimize(c.jac.data());
-        },
+        state, nodes, c.nlp.jacobian_nonzeros(), [&] { evaluate(c, w, c.x, c.lambda, c.jac); },
         [&] {
           baseline.jacobian_values(c.x, out);
           benchmark::DoNotOptimize(out.data());
@@ -484,45 +509,12 @@ void bench_baseline(benchmark::State& state, Context<P>& c, B& baseline, What w,
       return;
     }
     timed_pairs(
-        state, nodes, c.nlp.hessian_nonzeros(),
-        [&] {
-          c.nlp.hessian_values(c.x, c.sigma, c.lambda, c.hess);
-          benchmark::DoNotOptimize(c.hess.data());
-        },
+        state, nodes, c.nlp.hessian_nonzeros(), [&] { evaluate(c, w, c.x, c.lambda, c.hess); },
         [&] {
           baseline.hessian_values(c.x, c.sigma, c.lambda, out);
           benchmark::DoNotOptimize(out.data());
         });
   }
-}
-
-/// One evaluation of `w` (g, Jacobian or Hessian values) on a context's NLP at x (and lambda)
-/// into out, and what its cost is counted per (cost_units): constraint rows for g, nonzeros
-/// otherwise.
-template <class P>
-void evaluate(Context<P>& c, What w, std::span<const double> x, std::span<const double> lambda,
-              std::span<double> out) {
-  switch (w) {
-    case What::G: c.nlp.constraint_values(x, out); break;
-    case What::Jac: c.nlp.jacobian_values(x, out); break;
-    case What::Hess: c.nlp.hessian_values(x, c.sigma, lambda, out); break;
-    case What::Setup: return;  // bench_scaling builds NLPs itself
-  }
-  benchmark::DoNotOptimize(out.data());
-}
-template <class P>
-std::vector<double>& output_of(Context<P>& c, What w) {
-  return w == What::G ? c.g : w == What::Jac ? c.jac : c.hess;
-}
-template <class Nlp>
-Index cost_units(const Nlp& nlp, What w) {
-  switch (w) {
-    case What::G: return nlp.constraints();
-    case What::Jac: return nlp.jacobian_nonzeros();
-    case What::Hess: return nlp.hessian_nonzeros();
-    case What::Setup: return nlp.jacobian_nonzeros() + nlp.hessian_nonzeros();
-  }
-  return 0;
 }
 
 /// The linear-scaling target measured in rounds: `w` at 10^3 nodes repeated r = (units at
@@ -632,16 +624,9 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
   const int n_nodes = c.nlp.collocation_count();
   switch (impl) {
     case Impl::Tide:
-      if (w == What::G)
-        timed(state, n_nodes, c.nlp.constraints(), [&] {
-          c.nlp.constraint_values(c.x, c.g);
-          benchmark::DoNotOptimize(c.g.data());
-        });
-      else if (w == What::Jac) {
-        timed(state, n_nodes, c.nlp.jacobian_nonzeros(), [&] {
-          c.nlp.jacobian_values(c.x, c.jac);
-          benchmark::DoNotOptimize(c.jac.data());
-        });
+      timed(state, n_nodes, cost_units(c.nlp, w),
+            [&] { evaluate(c, w, c.x, c.lambda, output_of(c, w)); });
+      if (w == What::Jac) {
         // Column compression of the node block: colours needed, width evaluated, of W.
         state.counters["node_width"] = c.nlp.W;
         state.counters["jac_colours"] = c.nlp.jacobian_colours();
@@ -655,11 +640,7 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
         state.counters["jac_interleaved_nodes"] = c.nlp.jacobian_interleaved_nodes();
         // Nodes evaluated four per pass (Dual<Pack4, P>, the problem's batch_nodes).
         state.counters["jac_batched"] = decltype(c.nlp)::batches_nodes ? 1 : 0;
-      } else {
-        timed(state, n_nodes, c.nlp.hessian_nonzeros(), [&] {
-          c.nlp.hessian_values(c.x, c.sigma, c.lambda, c.hess);
-          benchmark::DoNotOptimize(c.hess.data());
-        });
+      } else if (w == What::Hess) {
         // Inputs in a nonzero second derivative, the SymDual2 width, the star colours and the
         // Taped width, of W; which of the two the setup chose (1: forward-over-reverse).
         state.counters["node_width"] = c.nlp.W;
@@ -683,10 +664,8 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
         state.SkipWithError(("Hessian differs from the setup's method by " + std::to_string(err)).c_str());
         return;
       }
-      timed(state, n_nodes, c.nlp.hessian_nonzeros(), [&] {
-        c.nlp.hessian_values(c.x, c.sigma, c.lambda, c.hess);
-        benchmark::DoNotOptimize(c.hess.data());
-      });
+      timed(state, n_nodes, c.nlp.hessian_nonzeros(),
+            [&] { evaluate(c, What::Hess, c.x, c.lambda, c.hess); });
       state.counters["check_err"] = err;
       c.nlp.set_node_hessian(chosen);
       return;
@@ -718,10 +697,7 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
       }
       timed_pairs(
           state, n_nodes, plain.jacobian_nonzeros(),
-          [&] {
-            c.nlp.jacobian_values(c.x, c.jac);
-            benchmark::DoNotOptimize(c.jac.data());
-          },
+          [&] { evaluate(c, What::Jac, c.x, c.lambda, c.jac); },
           [&] {
             plain.jacobian_values(c.x, out);
             benchmark::DoNotOptimize(out.data());
