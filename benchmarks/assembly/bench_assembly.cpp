@@ -579,7 +579,7 @@ void bench_scaling(benchmark::State& state, Method m, int nodes, What w) {
       std::copy(from.lambda.begin(), from.lambda.end(),
                 lambdas.begin() + static_cast<std::ptrdiff_t>(k * nl));
     }
-    auto copy = [](std::vector<double>& v, std::size_t k, std::size_t n) {
+    auto slice = [](std::vector<double>& v, std::size_t k, std::size_t n) {
       return std::span<double>(v).subspan(k * n, n);
     };
     auto times = time_rounds(
@@ -592,7 +592,7 @@ void bench_scaling(benchmark::State& state, Method m, int nodes, What w) {
         [&] {
           return wall_ns([&] {
             for (std::size_t k = 0; k < rep; ++k)
-              evaluate(from, w, copy(xs, k, nx), copy(lambdas, k, nl), copy(outs, k, no));
+              evaluate(from, w, slice(xs, k, nx), slice(lambdas, k, nl), slice(outs, k, no));
           });
         },
         [&] { return wall_ns([&] { evaluate(c, w, c.x, c.lambda, output_of(c, w)); }); });
