@@ -26,6 +26,7 @@ function(tide_add_test_folder folder)
 endfunction()
 
 tide_add_test_folder(core)
+tide_add_test_folder(support)
 tide_add_test_folder(ad)
 tide_add_test_folder(transcription)
 tide_add_test_folder(sim)

@@ -68,7 +68,7 @@ TEST(Compose, SparsityCoversTheWidePatternAndKeepsTheValue) {
   const auto wide = submodel(y);
   const auto composed = tide::ad::compose<3>(submodel, y);
   for (int k = 0; k < 2; ++k) {
-    EXPECT_DOUBLE_EQ(composed[k].value(), wide[k].value());
+    EXPECT_NEAR(composed[k].value(), wide[k].value(), kRoundoff);  // FMA fusion may differ
     for (int a = 0; a < 5; ++a) {
       if (wide[k].depends_on(a)) {
         EXPECT_TRUE(composed[k].depends_on(a));

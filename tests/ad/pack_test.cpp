@@ -32,6 +32,14 @@ constexpr int N = 3;
 using D = Dual<double, N>;
 using DP = Dual<Pack4, N>;
 constexpr double kPacked = 1e-14;
+// Lane arithmetic is the scalar arithmetic, operation for operation: bit for bit the same,
+// unless the compiler may fuse a multiply and an add into one FMA (-mfma, -march=native),
+// which it does in one instantiation and not in the other; then they agree to a few roundings.
+#ifdef __FMA__
+constexpr double kSameOperations = 16 * std::numeric_limits<double>::epsilon();
+#else
+constexpr double kSameOperations = 0.0;
+#endif
 
 /// Four scalar duals (one per lane) with random derivatives, and their packed dual.
 struct Lanes {
@@ -105,7 +113,7 @@ TEST(DualPack4, ArithmeticMatchesScalarLanes) {
   }
   const DP got = (x.packed * y.packed - 2.0 * x.packed) / (y.packed + 3.0) - x.packed / 1.5 +
                  1.0 / y.packed;
-  expect_lanes_equal(got, want, 0.0, "arithmetic");
+  expect_lanes_equal(got, want, kSameOperations, "arithmetic");
   // Compound assignment and copies.
   DP z = x.packed;
   z += y.packed;
@@ -118,7 +126,7 @@ TEST(DualPack4, ArithmeticMatchesScalarLanes) {
     s -= 1.0;
     want[static_cast<std::size_t>(l)] = s;
   }
-  expect_lanes_equal(z, want, 0.0, "compound");
+  expect_lanes_equal(z, want, kSameOperations, "compound");
 }
 
 struct Unary {

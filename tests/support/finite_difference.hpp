@@ -14,13 +14,19 @@
 /// Each entry of a gradient or Jacobian gets its own tolerance.
 ///
 /// Near a singular point (distance d to it, f''' ~ f'/d^2), pass an explicit step h << d.
+///
+/// The rounding term assumes f is computed to a relative accuracy of eps. A function that sums
+/// terms much larger than its result (net loads of cancelling line forces, say) is noisier;
+/// noise_level() measures the noise of f (ECnoise), and each central_* takes it as f_noise.
 #pragma once
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "support/matchers.hpp"
 
@@ -71,9 +77,11 @@ struct FdGradient {
 };
 
 /// Central-difference gradient of f: VectorXd -> double. h <= 0 means central_step(x_j) for
-/// each coordinate j.
+/// each coordinate j. f_noise (empty, or one absolute noise level per coordinate, e.g. from
+/// gradient_noise) raises the rounding term where f is noisier than eps |f|.
 template <class F>
-FdGradient central_gradient(F&& f, const Eigen::VectorXd& x, double h = 0.0) {
+FdGradient central_gradient(F&& f, const Eigen::VectorXd& x, double h = 0.0,
+                            const Eigen::VectorXd& f_noise = Eigen::VectorXd()) {
   FdGradient g{Eigen::VectorXd(x.size()), Eigen::VectorXd(x.size())};
   Eigen::VectorXd xj = x;
   for (Eigen::Index j = 0; j < x.size(); ++j) {
@@ -84,7 +92,7 @@ FdGradient central_gradient(F&& f, const Eigen::VectorXd& x, double h = 0.0) {
           xj(j) = x(j);
           return r;
         },
-        x(j), h);
+        x(j), h, f_noise.size() == 0 ? 0.0 : f_noise(j));
     g.value(j) = e.value;
     g.tolerance(j) = e.tolerance;
   }
@@ -99,8 +107,10 @@ struct FdJacobian {
 
 /// Central-difference Jacobian of f: VectorXd -> VectorXd (any Eigen column vector result).
 /// Apply it to a gradient function to get a Hessian. h <= 0 means central_step(x_j).
+/// f_noise: empty, or the absolute noise of output i along coordinate j (jacobian_noise).
 template <class F>
-FdJacobian central_jacobian(F&& f, const Eigen::VectorXd& x, double h = 0.0) {
+FdJacobian central_jacobian(F&& f, const Eigen::VectorXd& x, double h = 0.0,
+                            const Eigen::MatrixXd& f_noise = Eigen::MatrixXd()) {
   constexpr double eps = std::numeric_limits<double>::epsilon();
   const Eigen::VectorXd f0 = f(x);
   FdJacobian J{Eigen::MatrixXd(f0.size(), x.size()), Eigen::MatrixXd(f0.size(), x.size())};
@@ -120,11 +130,112 @@ FdJacobian central_jacobian(F&& f, const Eigen::VectorXd& x, double h = 0.0) {
       const double d1 = (fp(i) - fm(i)) / (xp - xm);
       const double d2 = (fp2(i) - fm2(i)) / (xp2 - xm2);
       J.value(i, j) = d1;
-      J.tolerance(i, j) =
-          kFdSafety * (std::fabs(d1 - d2) + eps * (std::fabs(fp(i)) + std::fabs(fm(i))) / hj);
+      const double noise = f_noise.size() == 0 ? 0.0 : f_noise(i, j);
+      const double rounding = std::max(eps * (std::fabs(fp(i)) + std::fabs(fm(i))), 2.0 * noise);
+      J.tolerance(i, j) = kFdSafety * (std::fabs(d1 - d2) + rounding / hj);
     }
   }
   return J;
+}
+
+/// Values of f at kNoisePoints abscissae x + (i - 4) delta, the sample of noise_level.
+inline constexpr int kNoisePoints = 9;
+using NoiseSample = std::array<double, kNoisePoints>;
+
+/// The default spacing of a noise sample at coordinate value x: 2^-20 max(1, |x|) (~1e-6),
+/// so that the sample's higher differences see the noise and not the smooth part of f.
+inline double noise_spacing(double x) { return representable_step(1e-6 * std::max(1.0, std::fabs(x))); }
+
+/// The noise of f seen in a sample (a standard deviation, absolute), by More and Wild's
+/// ECnoise ("Estimating computational noise", SIAM J. Sci. Comput. 33(3), 2011): the k-th
+/// differences of a smooth f shrink as delta^k, those of independent noise of deviation s
+/// have mean square s^2 (2k)!/(k!)^2. The estimate is the first order k at which the
+/// differences change sign and three successive orders agree within a factor of 4.
+/// 0 when the sample shows no noise (some order of differences is exactly zero). Throws
+/// std::runtime_error naming the sample when it varies by more than 10% or no order is
+/// consistent (the spacing is too wide for f).
+inline double noise_level(const NoiseSample& sample) {
+  const auto [low, high] = std::minmax_element(sample.begin(), sample.end());
+  if (*high - *low > 0.1 * std::max(std::fabs(*low), std::fabs(*high))) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "noise_level: the sample varies by more than 10% (" << *low << " to " << *high
+      << "): its spacing is too wide for the function";
+    throw std::runtime_error(s.str());
+  }
+  NoiseSample differences = sample;
+  std::array<double, kNoisePoints> level{};
+  std::array<bool, kNoisePoints> sign_change{};
+  double gamma = 1.0;  // (k!)^2 / (2k)!
+  for (int k = 1; k < kNoisePoints; ++k) {
+    const int count = kNoisePoints - k;
+    double sum_sq = 0.0, lowest = 0.0, highest = 0.0;
+    for (int i = 0; i < count; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      differences[u] = differences[u + 1] - differences[u];
+      sum_sq += differences[u] * differences[u];
+      lowest = i == 0 ? differences[u] : std::min(lowest, differences[u]);
+      highest = i == 0 ? differences[u] : std::max(highest, differences[u]);
+    }
+    if (sum_sq == 0.0) return 0.0;  // exact at this order: no noise above rounding of f
+    gamma *= 0.5 * k / (2.0 * k - 1.0);
+    level[static_cast<std::size_t>(k)] = std::sqrt(gamma * sum_sq / count);
+    sign_change[static_cast<std::size_t>(k)] = lowest * highest < 0.0;
+  }
+  for (std::size_t k = 1; k + 2 < kNoisePoints; ++k) {
+    const double lo = std::min({level[k], level[k + 1], level[k + 2]});
+    const double hi = std::max({level[k], level[k + 1], level[k + 2]});
+    if (hi <= 4.0 * lo && sign_change[k]) return level[k];
+  }
+  std::ostringstream s;
+  s.precision(17);
+  s << "noise_level: no consistent noise estimate from the sample";
+  for (double v : sample) s << ' ' << v;
+  s << " (spacing too wide for the function?)";
+  throw std::runtime_error(s.str());
+}
+
+/// Noise of a scalar f: VectorXd -> double along each coordinate of x (ECnoise, noise_level),
+/// for central_gradient's f_noise.
+template <class F>
+Eigen::VectorXd gradient_noise(F&& f, const Eigen::VectorXd& x) {
+  Eigen::VectorXd noise(x.size());
+  Eigen::VectorXd xj = x;
+  for (Eigen::Index j = 0; j < x.size(); ++j) {
+    const double delta = noise_spacing(x(j));
+    NoiseSample sample{};
+    for (int i = 0; i < kNoisePoints; ++i) {
+      xj(j) = x(j) + (i - kNoisePoints / 2) * delta;
+      sample[static_cast<std::size_t>(i)] = f(static_cast<const Eigen::VectorXd&>(xj));
+    }
+    xj(j) = x(j);
+    noise(j) = noise_level(sample);
+  }
+  return noise;
+}
+
+/// Noise of each output i of a vector f along each coordinate j of x, for central_jacobian's
+/// f_noise.
+template <class F>
+Eigen::MatrixXd jacobian_noise(F&& f, const Eigen::VectorXd& x) {
+  const Eigen::Index outputs = f(x).size();
+  Eigen::MatrixXd noise(outputs, x.size());
+  Eigen::VectorXd xj = x;
+  for (Eigen::Index j = 0; j < x.size(); ++j) {
+    const double delta = noise_spacing(x(j));
+    std::array<Eigen::VectorXd, kNoisePoints> values;
+    for (int i = 0; i < kNoisePoints; ++i) {
+      xj(j) = x(j) + (i - kNoisePoints / 2) * delta;
+      values[static_cast<std::size_t>(i)] = f(static_cast<const Eigen::VectorXd&>(xj));
+    }
+    xj(j) = x(j);
+    for (Eigen::Index r = 0; r < outputs; ++r) {
+      NoiseSample sample{};
+      for (std::size_t i = 0; i < kNoisePoints; ++i) sample[i] = values[i](r);
+      noise(r, j) = noise_level(sample);
+    }
+  }
+  return noise;
 }
 
 /// actual (an AD derivative) agrees with the estimate within its derived tolerance.

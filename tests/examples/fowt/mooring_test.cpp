@@ -130,18 +130,22 @@ TEST(Mooring, DualDerivativesMatchFiniteDifferences) {
         };
         const D3 y1 = pick(r1);
         const Eigen::Vector3d g(y1.v[0], y1.v[1], y1.v[2]);
-        EXPECT_TRUE(matches_fd_solved(g, tide::test::central_gradient(f, x), noise))
+        // The net loads sum the three lines' forces (~1e6 N, times lever arms of ~20 m in
+        // the moment), which cancel: f is noisier than eps |f|, so the differences take the
+        // noise measured at x (ECnoise).
+        const auto fd_g = tide::test::central_gradient(f, x, 0.0, tide::test::gradient_noise(f, x));
+        EXPECT_TRUE(matches_fd_solved(g, fd_g, noise))
             << "X " << X << " Z " << Z << " theta " << th << " output " << out;
         const D23 y2 = pick(r2);
         Eigen::Matrix3d H;
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) H(i, j) = y2.v[i].v[j];
-        const auto fdH = tide::test::central_jacobian(
-            [&](const Eigen::VectorXd& y) {
-              const D3 z = pick(fowt::mooring_loads(D3(y[0], 0), D3(y[1], 1), D3(y[2], 2), kind));
-              return Eigen::VectorXd((Eigen::VectorXd(3) << z.v[0], z.v[1], z.v[2]).finished());
-            },
-            x);
+        const auto gradient = [&](const Eigen::VectorXd& y) {
+          const D3 z = pick(fowt::mooring_loads(D3(y[0], 0), D3(y[1], 1), D3(y[2], 2), kind));
+          return Eigen::VectorXd((Eigen::VectorXd(3) << z.v[0], z.v[1], z.v[2]).finished());
+        };
+        const auto fdH =
+            tide::test::central_jacobian(gradient, x, 0.0, tide::test::jacobian_noise(gradient, x));
         EXPECT_TRUE(matches_fd_solved(H, fdH, noise))
             << "X " << X << " Z " << Z << " theta " << th << " output " << out;
         EXPECT_TRUE(tide::test::is_near(y2.a.a, f(x), 1e-12,
