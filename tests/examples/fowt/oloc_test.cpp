@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -194,11 +195,25 @@ TEST(ProcessPool, ResultsComeBackInOrderAndADeadWorkerLosesOnlyItsJob) {
 
 TEST(ProcessPool, UnevenJobsSpreadOverTheWorkers) {
   // Each result names the worker's pid: a slow first job must not hold the
-  // jobs behind it (dynamic hand-out, not fixed chunks).
-  const auto lines = fowt::run_in_processes(12, 3, [](int j) -> std::string {
-    if (j == 0) usleep(500000);
+  // jobs behind it (dynamic hand-out, not fixed chunks). Job 0 lasts until the
+  // other 11 are done (each appends a byte to a file; no timing assumption),
+  // or 60 s if they cannot be, as when its worker holds some of them.
+  const std::string done_file =
+      ::testing::TempDir() + "tide_pool_done_" + std::to_string(getpid());
+  std::remove(done_file.c_str());
+  const auto lines = fowt::run_in_processes(12, 3, [&](int j) -> std::string {
+    if (j == 0) {
+      for (int wait = 0; wait < 6000; ++wait) {
+        std::ifstream in(done_file, std::ios::binary | std::ios::ate);
+        if (in && in.tellg() >= 11) break;
+        usleep(10000);
+      }
+    } else {
+      std::ofstream(done_file, std::ios::binary | std::ios::app) << 'x';
+    }
     return std::to_string(getpid());
   });
+  std::remove(done_file.c_str());
   std::set<std::string> pids(lines.begin(), lines.end());
   EXPECT_GE(pids.size(), 2u);
   EXPECT_EQ(std::count(lines.begin(), lines.end(), lines[0]), 1) << "the worker of the slow job ran others too";
