@@ -144,7 +144,9 @@ using NoiseSample = std::array<double, kNoisePoints>;
 
 /// The default spacing of a noise sample at coordinate value x: 2^-20 max(1, |x|) (~1e-6),
 /// so that the sample's higher differences see the noise and not the smooth part of f.
-inline double noise_spacing(double x) { return representable_step(1e-6 * std::max(1.0, std::fabs(x))); }
+inline double noise_spacing(double x) {
+  return representable_step(1e-6 * std::max(1.0, std::fabs(x)));
+}
 
 /// The noise of f seen in a sample (a standard deviation, absolute), by More and Wild's
 /// ECnoise ("Estimating computational noise", SIAM J. Sci. Comput. 33(3), 2011): the k-th
