@@ -4,7 +4,8 @@
 /// constraints of spec (j): D/t, taper, blade-tip clearance, EN 1993-1-6 meridional shell
 /// buckling. Sources and numbers: docs/decisions/tower-design-space.md.
 ///
-/// Layer: examples/fowt; uses tide/core (errors), Eigen, nlohmann::json, fowt/design.hpp,
+/// Layer: examples/fowt; uses tide/core (errors), Eigen, nlohmann::json, fowt/input_file.hpp
+/// (the bounded reader), fowt/design.hpp,
 /// fowt/tower.hpp (geometry, mass, stress stations), fowt/shell_buckling.hpp, fowt/blade.hpp,
 /// fowt/turbine.hpp.
 ///
@@ -38,6 +39,7 @@
 
 #include "fowt/blade.hpp"
 #include "fowt/design.hpp"
+#include "fowt/input_file.hpp"
 #include "fowt/shell_buckling.hpp"
 #include "fowt/tower.hpp"
 #include "fowt/turbine.hpp"
@@ -53,45 +55,11 @@ inline std::string to_string(DesignVariables v) {
 
 namespace detail::space {
 using json = nlohmann::json;
-inline constexpr int max_json_depth = 16;               // the format itself needs 3 levels
-inline constexpr std::size_t max_file_bytes = 1 << 20;  // 1 MiB
-inline constexpr std::size_t quote_chars = 80;          // longest quote of a value in a message
-
-inline std::string clip(const std::string& s, std::size_t n = quote_chars) {
-  return s.size() <= n ? s : s.substr(0, n) + "...";
-}
-// Appends at most ~max characters of v without dumping it whole (a huge array or string is cut
-// early) and recursing at most max_json_depth levels (a deep value cannot exhaust the stack).
-inline void brief_into(const json& v, std::string& out, std::size_t max, int depth) {
-  const auto quoted = [](const std::string& s) {
-    return json(clip(s)).dump(-1, ' ', false, json::error_handler_t::replace);
-  };
-  if (out.size() > max) return;
-  if (depth > max_json_depth) {
-    out += "...";
-  } else if (v.is_structured()) {
-    out += v.is_array() ? '[' : '{';
-    for (auto it = v.begin(); it != v.end() && out.size() <= max; ++it) {
-      if (it != v.begin()) out += ',';
-      if (v.is_object()) out += quoted(it.key()) + ':';
-      brief_into(*it, out, max, depth + 1);
-    }
-    out += v.is_array() ? ']' : '}';
-  } else {
-    out += v.is_string() ? quoted(v.get_ref<const std::string&>()) : v.dump();
-  }
-}
-inline std::string brief(const json& v) {
-  std::string out;
-  brief_into(v, out, quote_chars, 0);
-  return clip(out);
-}
-// True if v has more than `limit` levels of arrays/objects (recursion at most `limit` deep).
-inline bool deeper_than(const json& v, int limit) {
-  if (!v.is_structured()) return false;
-  if (limit <= 0) return true;
-  return std::any_of(v.begin(), v.end(), [&](const json& e) { return deeper_than(e, limit - 1); });
-}
+// The bounded reader shared with the design file (fowt/input_file.hpp).
+using input::brief;
+using input::clip;
+using input::deeper_than;
+using input::max_json_depth;
 inline std::string fmt(double v) {
   std::ostringstream s;
   s.precision(4);
@@ -424,50 +392,7 @@ struct DesignSpace {
                           double stress_limit_pa = paper_bounds.stress_max) {
     using namespace detail::space;
     const std::string source = "design-space file '" + clip(path) + "'";
-    std::error_code ec;
-    const auto st = std::filesystem::status(path, ec);
-    TIDE_CHECK(!ec && std::filesystem::is_regular_file(st), tide::ParseError,
-               source << " is not a regular file ("
-                      << (ec || !std::filesystem::exists(st)  ? "it cannot be found"
-                          : std::filesystem::is_directory(st) ? "it is a directory"
-                                                              : "it is a device, pipe or socket")
-                      << "); expected a JSON file");
-    std::ifstream file(path, std::ios::binary);
-    TIDE_CHECK(file.good(), tide::ParseError, source << " cannot be opened");
-    std::string text(max_file_bytes + 1, '\0');  // read at most this: the file may still grow
-    file.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<std::size_t>(file.gcount()));
-    TIDE_CHECK(text.size() <= max_file_bytes, tide::ParseError,
-               source << " is larger than 1 MiB; expected a small JSON design-space file");
-    std::vector<std::string> keys;  // the field being parsed, for the messages
-    const auto field = [&] {
-      std::string f;
-      for (const auto& k : keys) {
-        if (!f.empty() && !k.empty()) f += '.';
-        f += clip(k, 40);
-      }
-      return f;
-    };
-    json j;
-    try {  // the callback rejects deep nesting before the document is built
-      j = json::parse(text, [&](int depth, json::parse_event_t ev, json& v) {
-        const bool opens =
-            ev == json::parse_event_t::object_start || ev == json::parse_event_t::array_start;
-        TIDE_CHECK(!(opens && depth >= max_json_depth), tide::ParseError,
-                   source << ": values nested deeper than " << max_json_depth
-                          << " levels (at field '" << field()
-                          << "'); expected the documented format");
-        if (ev == json::parse_event_t::key) {
-          keys.resize(static_cast<std::size_t>(std::max(depth - 1, 0)));
-          keys.push_back(v.get<std::string>());
-        }
-        return true;
-      });
-    } catch (const json::exception& e) {
-      TIDE_CHECK(false, tide::ParseError,
-                 source << ": not valid JSON at field '" << field() << "' (" << clip(e.what(), 160)
-                        << "); expected JSON with finite numbers");
-    }
+    const json j = input::load_json(path, source, "a JSON design-space file");
     return from_json(j, source, stress_limit_pa);
   }
 
