@@ -16,14 +16,15 @@
 #pragma once
 
 #include <chrono>
-#include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <tide/core/error.hpp>
 
+#include "fowt/atomic_file.hpp"
 #include "fowt/blade.hpp"
 #include "fowt/design.hpp"
 #include "fowt/rotor_tables.hpp"
@@ -46,11 +47,10 @@ struct BemCommandOptions {
   RotorTableGrid grid{};
 };
 
-/// Writes the table surfaces as CSV. @throws tide::ParseError if the file cannot be written.
+/// Writes the table surfaces as CSV, atomically (write_file_atomically: the file holds the
+/// old tables or the new ones, never a part). @throws fowt::OutputError if it cannot be written
 inline void write_rotor_tables_csv(const RotorTables& t, const std::string& path) {
-  std::ofstream out(path);
-  TIDE_CHECK(out.good(), tide::ParseError,
-             "bem: CSV output file '" << path << "' cannot be written");
+  std::ostringstream out;
   out << "tsr,pitch_deg,cp,ct,cq\n" << std::setprecision(10);
   const auto& x = t.tsr_knots();
   const auto& y = t.pitch_knots_rad();
@@ -61,7 +61,7 @@ inline void write_rotor_tables_csv(const RotorTables& t, const std::string& path
           << t.ct_grid()(ii, jj) << ',' << t.cq_grid()(ii, jj) << '\n';
     }
   }
-  TIDE_CHECK(out.good(), tide::ParseError, "bem: writing CSV output file '" << path << "' failed");
+  write_file_atomically(path, out.str());
 }
 
 /// Runs `fowt bem`: prints C_P max over pitch >= 0 (the paper's bound) and where it is, C_T

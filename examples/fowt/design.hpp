@@ -2,8 +2,8 @@
 /// @brief The plant design of the FOWT example (tower t_base, t_tip, d_tip, l with d_base fixed,
 /// optional blade design), its validation, and its JSON file format.
 ///
-/// Layer: examples/fowt; uses tide/core (errors), nlohmann::json, fowt/turbine.hpp,
-/// fowt/blade.hpp (BladeDesign).
+/// Layer: examples/fowt; uses tide/core (errors), nlohmann::json, fowt/input_file.hpp (the
+/// bounded reader), fowt/atomic_file.hpp (the writer), fowt/turbine.hpp, fowt/blade.hpp.
 ///
 /// JSON format (all lengths in metres, angles in degrees; documented in docs/fowt.md):
 /// @code{.json}
@@ -16,20 +16,22 @@
 /// @endcode
 /// "tower" and its four keys are required; "blade" is optional (absent = the original 17-node
 /// NREL 5 MW blade table, spec d.3); the blade arrays hold the values at the optimising nodes
-/// 4, 6, 9, 12, 17. Unknown keys are an error (they usually are typos).
+/// 4, 6, 9, 12, 17. Unknown keys are an error (they usually are typos). A design file is a
+/// regular file of at most 1 MiB nesting at most 16 levels (fowt/input_file.hpp); messages
+/// name the file and the field and quote at most 80 characters of a value.
 #pragma once
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 #include <tide/core/error.hpp>
 
+#include "fowt/atomic_file.hpp"
 #include "fowt/blade.hpp"
+#include "fowt/input_file.hpp"
 #include "fowt/turbine.hpp"
 
 namespace fowt {
@@ -148,7 +150,7 @@ inline double number_field(const nlohmann::json& obj, const char* key, const std
              source << ": missing field '" << path << "'; expected a number");
   const auto& v = obj.at(key);
   TIDE_CHECK(v.is_number(), tide::ParseError,
-             source << ": field '" << path << "' is " << v.dump() << "; expected a number");
+             source << ": field '" << path << "' is " << input::brief(v) << "; expected a number");
   return v.get<double>();
 }
 
@@ -158,12 +160,12 @@ inline std::array<double, 5> array5_field(const nlohmann::json& obj, const char*
              source << ": missing field '" << path << "'; expected an array of 5 numbers");
   const auto& v = obj.at(key);
   TIDE_CHECK(v.is_array() && v.size() == 5, tide::ParseError,
-             source << ": field '" << path << "' is " << v.dump()
+             source << ": field '" << path << "' is " << input::brief(v)
                     << "; expected an array of 5 numbers (nodes 4, 6, 9, 12, 17)");
   std::array<double, 5> out{};
   for (std::size_t i = 0; i < 5; ++i) {
     TIDE_CHECK(v[i].is_number(), tide::ParseError,
-               source << ": field '" << path << "[" << i << "]' is " << v[i].dump()
+               source << ": field '" << path << "[" << i << "]' is " << input::brief(v[i])
                       << "; expected a number");
     out[i] = v[i].get<double>();
   }
@@ -176,7 +178,8 @@ inline void check_keys(const nlohmann::json& obj, std::initializer_list<const ch
     bool ok = false;
     for (const char* a : allowed) ok = ok || item.key() == a;
     TIDE_CHECK(ok, tide::ParseError,
-               source << ": unknown field '" << where << item.key() << "'; expected one of the "
+               source << ": unknown field '" << where << input::clip(item.key(), 40)
+                      << "'; expected one of the "
                       << "documented fields (see docs/fowt.md, design file format)");
   }
 }
@@ -187,8 +190,12 @@ inline void check_keys(const nlohmann::json& obj, std::initializer_list<const ch
 /// @param source name used in messages (a file name)
 /// @throws tide::ParseError for a malformed document, tide::BoundsError for out-of-range values
 inline PlantDesign design_from_json(const nlohmann::json& j, const std::string& source = "design") {
+  TIDE_CHECK(!input::deeper_than(j, input::max_json_depth), tide::ParseError,
+             source << ": values nested deeper than " << input::max_json_depth
+                    << " levels; expected the documented format");
   TIDE_CHECK(j.is_object(), tide::ParseError,
-             source << ": the design must be a JSON object with a \"tower\" field");
+             source << ": the design must be a JSON object with a \"tower\" field; it is "
+                    << input::brief(j));
   detail::check_keys(j, {"description", "tower", "blade"}, "", source);
   TIDE_CHECK(j.contains("tower") && j.at("tower").is_object(), tide::ParseError,
              source << ": missing object 'tower' with fields t_base, t_tip, d_tip, length");
@@ -202,7 +209,7 @@ inline PlantDesign design_from_json(const nlohmann::json& j, const std::string& 
   if (j.contains("blade") && !j.at("blade").is_null()) {
     const auto& b = j.at("blade");
     TIDE_CHECK(b.is_object(), tide::ParseError,
-               source << ": field 'blade' is " << b.dump()
+               source << ": field 'blade' is " << input::brief(b)
                       << "; expected an object with twist_deg and chord_m");
     detail::check_keys(b, {"twist_deg", "chord_m"}, "blade.", source);
     BladeDesign bd{};
@@ -210,36 +217,34 @@ inline PlantDesign design_from_json(const nlohmann::json& j, const std::string& 
     bd.chord_m = detail::array5_field(b, "chord_m", "blade.chord_m", source);
     d.blade = bd;
   }
-  validate(d);
+  try {
+    validate(d);
+  } catch (const tide::BoundsError& e) {  // the same message, with the file it came from
+    tide::detail::throw_error<tide::BoundsError>(source + ": " + e.what());
+  }
   return d;
 }
 
-/// Parses a design from JSON text. @throws tide::ParseError, tide::BoundsError
+/// Parses a design from JSON text (nesting bounded while parsing, input::parse_json).
+/// @throws tide::ParseError naming `source` and the field, tide::BoundsError
 inline PlantDesign parse_design(const std::string& text, const std::string& source = "design") {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    TIDE_CHECK(false, tide::ParseError, source << ": not valid JSON (" << e.what() << ")");
-  }
-  return design_from_json(j, source);
+  return design_from_json(input::parse_json(text, source), source);
 }
 
-/// Loads a design file. @throws tide::ParseError (unreadable or malformed), tide::BoundsError
+/// Loads a design file: a regular file of at most 1 MiB (input::read_file).
+/// @throws tide::ParseError (not a regular file, too large, unreadable or malformed; names the
+///   file and the field), tide::BoundsError (a value out of range; names the file and the field)
 inline PlantDesign load_design(const std::string& path) {
-  std::ifstream in(path);
-  TIDE_CHECK(in.good(), tide::ParseError, "design file '" << path << "' cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_design(text.str(), "design file '" + path + "'");
+  const std::string source = "design file '" + input::clip(path) + "'";
+  return parse_design(input::read_file(path, source, input::max_json_bytes, "a JSON design file"), source);
 }
 
-/// Writes a design file (pretty-printed JSON). @throws tide::ParseError if it cannot be written
+/// Writes a design file (pretty-printed JSON), atomically (write_file_atomically): `path`
+/// holds the old design or the new one, never a part.
+/// @throws tide::BoundsError for an invalid design, fowt::OutputError if it cannot be written
 inline void save_design(const PlantDesign& d, const std::string& path) {
   validate(d);
-  std::ofstream out(path);
-  TIDE_CHECK(out.good(), tide::ParseError, "design file '" << path << "' cannot be written");
-  out << to_json(d).dump(2) << '\n';
+  write_file_atomically(path, to_json(d).dump(2) + "\n");
 }
 
 }  // namespace fowt

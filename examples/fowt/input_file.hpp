@@ -76,7 +76,7 @@ inline bool deeper_than(const json& v, int limit) {
 /// @param expected what the file should be ("a JSON design file"), for the messages
 /// @throws tide::ParseError naming the file: not found, a directory, a device, pipe or socket
 ///   (/dev/zero, a FIFO: nothing is read from them), unreadable, or larger than max_bytes (at
-///   most max_bytes + 1 bytes are read, so a file that grows while it is read is bounded too)
+///   most max_bytes + 64 KiB are read, so a file that grows while it is read is bounded too)
 inline std::string read_file(const std::string& path, const std::string& source, std::size_t max_bytes,
                              const std::string& expected) {
   namespace fs = std::filesystem;
@@ -90,9 +90,14 @@ inline std::string read_file(const std::string& path, const std::string& source,
                     << "); expected " << expected);
   std::ifstream file(path, std::ios::binary);
   TIDE_CHECK(file.good(), tide::ParseError, source << " cannot be opened; expected " << expected);
-  std::string text(max_bytes + 1, '\0');
-  file.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(file.gcount()));
+  std::string text;  // read in chunks: memory follows the file, up to max_bytes + one chunk
+  std::vector<char> chunk(std::size_t{1} << 16);
+  while (text.size() <= max_bytes) {
+    file.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const auto got = file.gcount();
+    if (got <= 0) break;
+    text.append(chunk.data(), static_cast<std::size_t>(got));
+  }
   TIDE_CHECK(text.size() <= max_bytes, tide::ParseError,
              source << " is larger than "
                     << (max_bytes % (1 << 20) == 0 ? std::to_string(max_bytes >> 20) + " MiB"

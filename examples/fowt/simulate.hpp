@@ -3,109 +3,22 @@
 /// (tide's Dormand-Prince), with the constraint violations it produces (the
 /// paper's Case 3: controls optimised for one tower applied to another).
 ///
-/// Layer: examples/fowt; uses tide/sim and oloc.hpp.
+/// Layer: examples/fowt; uses tide/sim, oloc.hpp and controls.hpp (the controls and their
+/// file, re-exported here).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <tide/core/error.hpp>
 #include <tide/sim/dormand_prince.hpp>
 
+#include "fowt/controls.hpp"
 #include "fowt/oloc.hpp"
 
 namespace fowt {
-
-/// Control rates as functions of time: piecewise linear through the samples.
-struct ControlTrajectory {
-  std::vector<double> time;              ///< increasing [s]
-  std::vector<double> torque_rate;       ///< d tau_g / dt [N m/s]
-  std::vector<double> pitch_rate;        ///< d theta_b / dt [rad/s]
-
-  /// (torque rate, pitch rate) at t (held constant outside the samples).
-  std::array<double, 2> at(double t) const {
-    if (t <= time.front()) return {torque_rate.front(), pitch_rate.front()};
-    if (t >= time.back()) return {torque_rate.back(), pitch_rate.back()};
-    const auto it = std::upper_bound(time.begin(), time.end(), t);
-    const std::size_t k = static_cast<std::size_t>(it - time.begin()) - 1;
-    const double s = (t - time[k]) / (time[k + 1] - time[k]);
-    return {(1 - s) * torque_rate[k] + s * torque_rate[k + 1], (1 - s) * pitch_rate[k] + s * pitch_rate[k + 1]};
-  }
-
-  void validate() const {
-    TIDE_CHECK(time.size() >= 2 && torque_rate.size() == time.size() && pitch_rate.size() == time.size(),
-               tide::SizeError,
-               "control trajectory: " << time.size() << " times, " << torque_rate.size()
-                                      << " torque rates, " << pitch_rate.size()
-                                      << " pitch rates; expected at least 2 samples of each, same count");
-    for (std::size_t k = 0; k < time.size(); ++k) {
-      TIDE_CHECK(std::isfinite(time[k]) && std::isfinite(torque_rate[k]) && std::isfinite(pitch_rate[k]),
-                 tide::NonFiniteError, "control trajectory: row " << k << " has a non-finite value");
-      TIDE_CHECK(k == 0 || time[k] > time[k - 1], tide::ParseError,
-                 "control trajectory: time " << time[k] << " at row " << k
-                                             << " does not increase (previous " << time[k - 1] << ")");
-    }
-  }
-};
-
-/// Reads a CSV with a header naming the columns `t`, `tau_g_rate_nm_s` and
-/// `blade_pitch_rate_rad_s` (as written by `fowt oloc`; other columns ignored).
-/// @throws tide::ParseError naming the file, line and problem
-inline ControlTrajectory read_controls_csv(const std::string& path) {
-  std::ifstream in(path);
-  TIDE_CHECK(in.good(), tide::ParseError, "controls file '" << path << "' cannot be opened");
-  std::string line;
-  TIDE_CHECK(static_cast<bool>(std::getline(in, line)), tide::ParseError,
-             "controls file '" << path << "' is empty; expected a CSV header");
-  std::vector<std::string> names;
-  {
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) names.push_back(cell);
-  }
-  auto column = [&](const std::string& n) {
-    const auto it = std::find(names.begin(), names.end(), n);
-    TIDE_CHECK(it != names.end(), tide::ParseError,
-               "controls file '" << path << "' has no column '" << n
-                                 << "'; expected t, tau_g_rate_nm_s, blade_pitch_rate_rad_s");
-    return static_cast<std::size_t>(it - names.begin());
-  };
-  const std::size_t ct = column("t"), cq = column("tau_g_rate_nm_s"), cb = column("blade_pitch_rate_rad_s");
-  ControlTrajectory c;
-  int row = 1;
-  while (std::getline(in, line)) {
-    ++row;
-    if (line.empty()) continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    TIDE_CHECK(cells.size() == names.size(), tide::ParseError,
-               "controls file '" << path << "' line " << row << " has " << cells.size()
-                                 << " cells; expected " << names.size());
-    auto number = [&](std::size_t k) {
-      try {
-        std::size_t used = 0;
-        const double v = std::stod(cells[k], &used);
-        if (used != cells[k].size()) throw std::invalid_argument("trailing text");
-        return v;
-      } catch (const std::exception&) {
-        ::tide::detail::throw_error<tide::ParseError>("controls file '" + path + "' line " +
-                                                      std::to_string(row) + " column '" + names[k] +
-                                                      "': '" + cells[k] + "' is not a number");
-      }
-    };
-    c.time.push_back(number(ct));
-    c.torque_rate.push_back(number(cq));
-    c.pitch_rate.push_back(number(cb));
-  }
-  c.validate();
-  return c;
-}
 
 /// What a forward simulation produced, and how far it broke the OLOC's constraints.
 struct SimulationReport {
@@ -130,12 +43,13 @@ inline SimulationReport simulate_controls(const FowtPlant& plant, const FowtPlan
                                           const ControlTrajectory& controls,
                                           const OlocSettings& settings = {}, double dt = 0.1,
                                           double rtol = 1e-8) {
-  controls.validate();
+  ControlTrajectory checked = controls;  // validate() prepares the piecewise form
+  checked.validate();
   const double T = settings.horizon;
   // Augmented state: the plant's 9 states plus the integral of the eq. 16 integrand.
   auto f = [&](double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
     FowtPlant::State<double> xs = x.head<9>();
-    const auto r = controls.at(t);
+    const auto r = checked.at(t);
     FowtPlant::Control<double> u(r[0], r[1]);
     FowtPlant::State<double> d;
     plant.dynamics(xs, u, t, d);

@@ -119,6 +119,29 @@ class Solution {
     return {};
   }
 
+  /// Mesh intervals (0 for an empty solution).
+  int intervals() const {
+    return breakpoints_.empty() ? 0 : static_cast<int>(breakpoints_.size()) - 1;
+  }
+
+  /// The points whose controls define the control interpolant of mesh interval k (the one
+  /// control() evaluates): Radau the interval's N collocation points, Hermite-Simpson its
+  /// ends and midpoint, trapezoidal its ends.
+  /// @throws BoundsError when k is not in [0, intervals())
+  std::vector<int> control_points(int k) const {
+    TIDE_CHECK(k >= 0 && k < intervals(), BoundsError,
+               "solution: interval " << k << "; expected 0 to " << intervals() - 1);
+    const int a = first_point_[k], b = first_point_[k + 1];
+    switch (method_) {
+      case Method::Trapezoidal: return {a, b};
+      case Method::HermiteSimpson: return {a, a + 1, b};
+      case Method::Radau: break;
+    }
+    std::vector<int> points;
+    for (int pt = a; pt < b; ++pt) points.push_back(pt);
+    return points;
+  }
+
   /// This solution as a guess for another solve (any mesh or method).
   ocp::Guess as_guess() const {
     Solution copy = *this;

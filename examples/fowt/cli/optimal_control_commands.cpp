@@ -99,14 +99,23 @@ int run_oloc(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
     csv = fowt::cli::write_result_file(a.out_dir, name, fowt::oloc_csv(*s.problem, s.ocp.solution), b.converged());
   nlohmann::json extra = fowt::bin_to_json(b);
   extra["trajectory_csv"] = csv;
+  // The maxima at the mesh points (where the constraints are imposed) and on a dense sampling
+  // of the solution's interpolant (what the trajectory reaches between them).
+  const fowt::DenseMaxima dense = s.ocp.solution.times().size() > 0 ? fowt::dense_maxima(*s.problem, s.ocp.solution)
+                                                                    : fowt::DenseMaxima{};
+  extra["dense_sample_s"] = dense.sample_step_s;
   const std::vector<fowt::cli::Field> fields{
       {"p_out_w", "P_out (eq. 16)", b.p_out_w, "W"},
       {"iterations", "Ipopt iterations", static_cast<double>(b.iterations), ""},
       {"seconds", "solve time", b.seconds, "s"},
-      {"max_stress_pa", "max tower stress (all stations)", b.max_stress_pa, "Pa"},
-      {"max_pitch_deg", "max |platform pitch|", b.max_pitch_deg, "deg"},
-      {"max_rotor_speed_radps", "max rotor speed", b.max_rotor_speed, "rad/s"},
-      {"max_generator_power_w", "max generator power", b.max_generator_power_w, "W"}};
+      {"max_stress_pa", "max tower stress (all stations), mesh points", b.max_stress_pa, "Pa"},
+      {"max_stress_pa_dense", "max tower stress (all stations), dense", dense.max_stress_pa, "Pa"},
+      {"max_pitch_deg", "max |platform pitch|, mesh points", b.max_pitch_deg, "deg"},
+      {"max_pitch_deg_dense", "max |platform pitch|, dense", dense.max_pitch_deg, "deg"},
+      {"max_rotor_speed_radps", "max rotor speed, mesh points", b.max_rotor_speed, "rad/s"},
+      {"max_rotor_speed_radps_dense", "max rotor speed, dense", dense.max_rotor_speed, "rad/s"},
+      {"max_generator_power_w", "max generator power, mesh points", b.max_generator_power_w, "W"},
+      {"max_generator_power_w_dense", "max generator power, dense", dense.max_generator_power_w, "W"}};
   if (!csv.empty()) {
     nlohmann::json options{{"wind_mps", a.wind}, {"stress_limit_pa", a.stress_limit_mpa * 1e6},
                            {"stress_location", a.stress_location}, {"energy_neutral_rotor", !a.free_final_rotor_speed},
@@ -214,7 +223,8 @@ int run_simulate(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
 const fowt::cli::Registration oloc{{
     "oloc",
     "open-loop optimal control of one wind bin (JSON keys p_out_w, status, iterations, seconds, "
-    "max_stress_pa, max_pitch_deg); --out DIR writes the trajectories as CSV",
+    "max_stress_pa, max_pitch_deg at the mesh points, the same with _dense on the interpolant); "
+    "--out DIR writes the trajectories as CSV",
     [](CLI::App& sub, const GlobalOptions& g) -> Runner {
       auto a = std::make_shared<OlocArgs>();
       add_common(sub, *a);
@@ -244,12 +254,15 @@ const fowt::cli::Registration aep{{
 
 const fowt::cli::Registration simulate{{
     "simulate",
-    "forward simulation of control trajectories (CSV as written by oloc --out) with the "
-    "constraint violations they produce",
+    "forward simulation of control trajectories (CSV as written by oloc --out: the "
+    "transcription's control interpolant through its node rows) with the constraint violations "
+    "they produce",
     [](CLI::App& sub, const GlobalOptions& g) -> Runner {
       auto a = std::make_shared<OlocArgs>();
       add_common(sub, *a);
-      sub.add_option("--controls", a->controls_file, "CSV with columns t, tau_g_rate_nm_s, blade_pitch_rate_rad_s")
+      sub.add_option("--controls", a->controls_file,
+                     "CSV with columns t, tau_g_rate_nm_s, blade_pitch_rate_rad_s (and interval, node as "
+                     "oloc writes them), at most 64 MiB")
           ->required();
       add_bin_wind(sub, a->wind, "nominal wind of the bin the controls are for [m/s], 3 to 25");
       return [a, &g](std::ostream& out) { return run_simulate(g, *a, out); };

@@ -148,6 +148,40 @@ TEST_F(FowtContract, UnknownSubcommandsAndOptionsAreOneLineNamingTheWord) {
   EXPECT_EQ(run("oloc --help").code, 0);
 }
 
+// The hostile input files of issue 21 through the command (the readers themselves:
+// input_file_test.cpp, controls_test.cpp, input_fuzz_test.cpp): exit 2, one short line naming
+// the file (and the field or line), nothing written.
+TEST_F(FowtContract, HostileInputFilesAreOneLineAndExitTwo) {
+  const fs::path dir = scratch("files");
+  const auto put = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return (dir / name).string();
+  };
+  const std::string tower = R"("tower": {"t_base": 0.027, "t_tip": 0.019, "d_tip": 3.87, "length": 77.6})";
+  const std::string deep = put("deep.json", "{\"tower\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
+  std::string wide = "{" + tower + R"(, "blade": {"twist_deg": [)";
+  for (int k = 0; k < 2000000; ++k) wide += k ? ",0" : "0";
+  const std::string wide_file = put("wide.json", wide + R"(], "chord_m": [1, 2, 3, 4, 5]}})");
+  const std::string overflow = put("overflow.json", R"({"tower": {"t_base": 1e999, "t_tip": 0.019, "d_tip": 3.87, "length": 77.6}})");
+  const std::string csv = put("c.csv", "t,tau_g_rate_nm_s,blade_pitch_rate_rad_s\n0,0,0\n1,1e999,0\n");
+  struct Case {
+    std::string args;
+    std::initializer_list<std::string> needles;
+  };
+  const Case cases[] = {
+      {"--design " + deep + " tower", {"deep.json", "nested deeper than 16", "tower"}},
+      {"--design " + wide_file + " tower", {"wide.json", "1 MiB"}},
+      {"--design " + overflow + " tower", {"overflow.json", "tower.t_base"}},
+      {"--design /dev/zero tower", {"/dev/zero", "not a regular file"}},
+      {"--design " + dir.string() + " tower", {"directory"}},
+      {"simulate --wind 11 --controls /dev/zero", {"controls file", "/dev/zero", "not a regular file"}},
+      {"simulate --wind 11 --controls " + dir.string(), {"controls file", "directory"}},
+      {"simulate --wind 11 --controls " + csv, {"c.csv", "line 3", "tau_g_rate_nm_s", "1e999"}},
+  };
+  for (const auto& c : cases) expect_bad_input(run(c.args), c.args, c.needles);
+  fs::remove_all(dir);
+}
+
 TEST_F(FowtContract, DirectoryNamedIpoptOptIsAnErrorNotAHang) {
   // Ipopt 3.11 spins in its option reader on a directory, growing memory without bound.
   const fs::path dir = scratch("ipopt_dir");
