@@ -48,6 +48,8 @@ from matplotlib.lines import Line2D  # noqa: E402
 
 ARCHIVE_FORMAT = "tide-codesign-archive 1"
 TOWER_VARIABLES = ("t_base", "t_tip", "d_tip", "length")
+# The top wall is searched either as its thickness t_tip or as its D/t ratio (t_tip = d_tip / ratio).
+TIP_RATIO = "d_to_t_tip"
 BLADE_NODES = (4, 6, 9, 12, 17)
 # Tower geometry (examples/fowt/turbine.hpp): base diameter fixed, base above the still water line.
 D_BASE_M = 6.5
@@ -105,7 +107,8 @@ class Archive:
             fail(f"{path}: not a tide co-design archive (no '{ARCHIVE_FORMAT}' record)")
         self.study = run.get("study", "?")
         self.variables = [v.strip() for v in run.get("variables", "").split(",") if v.strip()]
-        missing = [v for v in TOWER_VARIABLES if v not in self.variables]
+        missing = [v for v in TOWER_VARIABLES
+                   if v not in self.variables and not (v == "t_tip" and TIP_RATIO in self.variables)]
         if missing:
             fail(f"{path}: not a fowt co-design archive (variables '{run.get('variables', '')}' "
                  f"lack {', '.join(missing)})")
@@ -188,7 +191,10 @@ class Archive:
         return design_x[self.variables.index(name)]
 
     def tower(self, x):
-        return {n: self.value(x, n) for n in TOWER_VARIABLES}
+        t = {n: self.value(x, n) for n in TOWER_VARIABLES if n in self.variables}
+        if "t_tip" not in t:
+            t["t_tip"] = t["d_tip"] / self.value(x, TIP_RATIO)
+        return t
 
 
 def weibull_weight(k, shape=2.0, scale=13.44):

@@ -10,10 +10,11 @@
 /// fowt/turbine.hpp.
 ///
 /// File format (every key optional, absent = default; unknown keys are errors; null disables
-/// a constraint; lengths in m, twist in deg; variables t_base, t_tip, d_tip, length, and for
-/// tower-blade twist_N, chord_N at the optimising nodes N = 4, 6, 9, 12, 17):
+/// a constraint; lengths in m, twist in deg; variables t_base, d_to_t_tip (or t_tip with
+/// "tip_wall": "thickness"), d_tip, length, and for tower-blade twist_N, chord_N at the
+/// optimising nodes N = 4, 6, 9, 12, 17):
 /// @code{.json}
-/// {"variables": "tower" | "tower-blade",
+/// {"variables": "tower" | "tower-blade", "tip_wall": "d_to_t" | "thickness",
 ///  "bounds": {"t_base": [0.004, 0.08], ...}, "initial": {"t_base": 0.027, ...},
 ///  "constraints": {"d_to_t": {"min": 120, "max": 500} | null, "taper": true | false,
 ///                  "tip_clearance_m": 22 | null,
@@ -51,6 +52,15 @@ enum class DesignVariables { Tower, TowerBlade };
 
 inline std::string to_string(DesignVariables v) {
   return v == DesignVariables::Tower ? "tower" : "tower-blade";
+}
+
+/// How the search states the top wall: by its diameter-to-thickness ratio `d_to_t_tip`
+/// (t_tip = d_tip / ratio; the default, so that the D/t limits at the tip are box bounds) or
+/// by its thickness `t_tip` (D/t at the tip is then a constraint coupling t_tip and d_tip).
+enum class TipWall { DiameterToThickness, Thickness };
+
+inline std::string to_string(TipWall w) {
+  return w == TipWall::DiameterToThickness ? "d_to_t" : "thickness";
 }
 
 namespace detail::space {
@@ -152,26 +162,36 @@ struct ConstraintValue {
 /// The design space of the co-design search.
 struct DesignSpace {
   DesignVariables variables = DesignVariables::Tower;
+  TipWall tip_wall = TipWall::DiameterToThickness;
   std::vector<VariableRange> ranges;
   TowerConstraints constraints;
 
   /// Tower box bounds and the OC3 start; blade variables within the paper's bounds (spec a.6),
   /// starting at the table values of nodes 4, 6, 9, 12, 17.
-  static DesignSpace defaults(DesignVariables v = DesignVariables::Tower) {
+  static DesignSpace defaults(DesignVariables v = DesignVariables::Tower,
+                              TipWall tip_wall = TipWall::DiameterToThickness) {
     DesignSpace s;
     s.variables = v;
+    s.tip_wall = tip_wall;
     const TowerDesign t = baseline_tower_design();
     // The box is the tightest one the default constraints imply coordinate by
-    // coordinate (docs/decisions/tower-design-space.md): D/t >= 120 at the base
-    // bounds t_base, D/t in [120, 500] over d_tip in [3, 6.5] m bounds t_tip, and
-    // the 22 m tip clearance bounds l. CMA-ES handles a box smoothly; what is
-    // left as a constraint (D/t at the tip, taper, buckling) couples coordinates.
+    // coordinate (docs/decisions/tower-design-space.md): D/t in [120, 500] at the
+    // base bounds t_base, the 22 m tip clearance bounds l, and the top wall is either
+    // its D/t ratio in [120, 500] (D/t at both ends is then the box itself) or its
+    // thickness within what D/t in [120, 500] over d_tip in [3, 6.5] m allows.
+    // CMA-ES handles a box smoothly; what is left as a constraint (taper,
+    // buckling, and D/t at the tip for a thickness) couples coordinates.
     const double d_base = TowerDesign::d_base, d_tip_min = 3.0;
     const DiameterToThickness dt{};
-    const double l_min = rotor_nacelle.rotor_radius + *TowerConstraints{}.tip_clearance_m - tower_constants.base_above_swl -
+    const double l_min = rotor_nacelle.rotor_radius + *TowerConstraints{}.tip_clearance_m -
+                         tower_constants.base_above_swl -
                          rotor_nacelle.hub_above_tower_base_minus_length;
-    s.ranges = {{"t_base", 0.004, d_base / dt.min, t.t_base, "m"},
-                {"t_tip", d_tip_min / dt.max, d_base / dt.min, t.t_tip, "m"},
+    const VariableRange tip =
+        tip_wall == TipWall::DiameterToThickness
+            ? VariableRange{"d_to_t_tip", dt.min, dt.max, t.d_tip / t.t_tip, ""}
+            : VariableRange{"t_tip", d_tip_min / dt.max, d_base / dt.min, t.t_tip, "m"};
+    s.ranges = {{"t_base", d_base / dt.max, d_base / dt.min, t.t_base, "m"},
+                tip,
                 {"d_tip", d_tip_min, d_base, t.d_tip, "m"},
                 {"length", l_min, 100.0, t.length, "m"}};
     if (v == DesignVariables::Tower) return s;
@@ -203,7 +223,12 @@ struct DesignSpace {
                                         << to_string(variables) << " design variables)");
     PlantDesign d;
     if (variables == DesignVariables::TowerBlade) d.blade = baseline_blade_design();
-    for (int i = 0; i < dimension(); ++i) *slot(d, ranges[static_cast<std::size_t>(i)].name) = x(i);
+    double tip_ratio = 0.0;
+    for (int i = 0; i < dimension(); ++i) {
+      const std::string& name = ranges[static_cast<std::size_t>(i)].name;
+      *(name == tip_ratio_name ? &tip_ratio : slot(d, name)) = x(i);
+    }
+    if (tip_wall == TipWall::DiameterToThickness) d.tower.t_tip = d.tower.d_tip / tip_ratio;
     return d;
   }
   /// The point of a plant; a design without blade counts as the table values at the nodes.
@@ -211,7 +236,10 @@ struct DesignSpace {
     PlantDesign d = design;
     if (variables == DesignVariables::TowerBlade && !d.blade) d.blade = baseline_blade_design();
     Eigen::VectorXd x(dimension());
-    for (int i = 0; i < dimension(); ++i) x(i) = *slot(d, ranges[static_cast<std::size_t>(i)].name);
+    for (int i = 0; i < dimension(); ++i) {
+      const std::string& name = ranges[static_cast<std::size_t>(i)].name;
+      x(i) = name == tip_ratio_name ? d.tower.d_tip / d.tower.t_tip : *slot(d, name);
+    }
     return x;
   }
 
@@ -304,6 +332,7 @@ struct DesignSpace {
                                       {"yield_pa", k.buckling->yield_pa}}
                                : json();
     return {{"variables", to_string(variables)},
+            {"tip_wall", to_string(tip_wall)},
             {"bounds", bounds},
             {"initial", init},
             {"constraints", c}};
@@ -319,12 +348,17 @@ struct DesignSpace {
     TIDE_CHECK(!detail::space::deeper_than(j, detail::space::max_json_depth), tide::ParseError,
                source << ": values nested deeper than " << detail::space::max_json_depth
                       << " levels; expected the documented format");
-    in.object(j, "", {"variables", "bounds", "initial", "constraints"});
+    in.object(j, "", {"variables", "tip_wall", "bounds", "initial", "constraints"});
     const auto* v = Reader::member(j, "variables");
+    const auto* w = Reader::member(j, "tip_wall");
     DesignSpace s = defaults(v && in.choice(*v, "variables", {"tower", "tower-blade"},
                                             "\"tower\" or \"tower-blade\"") == 1
                                  ? DesignVariables::TowerBlade
-                                 : DesignVariables::Tower);
+                                 : DesignVariables::Tower,
+                             w && in.choice(*w, "tip_wall", {"d_to_t", "thickness"},
+                                            "\"d_to_t\" or \"thickness\"") == 1
+                                 ? TipWall::Thickness
+                                 : TipWall::DiameterToThickness);
     for (const std::string group : {"bounds", "initial"}) {
       const auto* g = Reader::member(j, group.c_str());
       if (!g) continue;
@@ -334,7 +368,8 @@ struct DesignSpace {
                                     [&](const VariableRange& x) { return x.name == item.key(); });
         TIDE_CHECK(r != s.ranges.end(), tide::ParseError,
                    source << ": unknown field '" << group << "." << detail::space::clip(item.key())
-                          << "' for the variables " << to_string(s.variables));
+                          << "' for the variables " << to_string(s.variables) << " with tip_wall "
+                          << to_string(s.tip_wall) << " (" << s.joined_names() << ")");
         const std::string field = group + "." + r->name;
         if (group == "initial") {
           r->initial = in.number(item.value(), field, -1e300, 1e300);
@@ -397,6 +432,12 @@ struct DesignSpace {
   }
 
  private:
+  static constexpr const char* tip_ratio_name = "d_to_t_tip";
+  std::string joined_names() const {
+    std::string n;
+    for (const auto& r : ranges) n += (n.empty() ? "" : ", ") + r.name;
+    return n;
+  }
   static std::string class_name(FabricationClass c) {
     return std::string(1, static_cast<char>('A' + static_cast<int>(c)));
   }
@@ -419,19 +460,24 @@ struct DesignSpace {
     tide::detail::throw_error<tide::OptionError>("design variable '" + detail::space::clip(name) +
                                                  "' is unknown");
   }
-  // The box inside fowt::validate's limits (corners: all lower, all upper, and the thickest tip
-  // wall on the narrowest tip), the start in the box and feasible.
+  // The box inside fowt::validate's limits at every corner, the start in the box and feasible.
   void check(const std::string& source, double stress_limit_pa) const {
     for (const auto& r : ranges)
       TIDE_CHECK(r.lower < r.upper, tide::BoundsError,
                  source << ": field 'bounds." << r.name << "' is [" << r.lower << ", " << r.upper
                         << "]; expected lower < upper");
-    const PlantDesign low = design_of(lower()), high = design_of(upper());
-    PlantDesign narrow = high;
-    narrow.tower.d_tip = low.tower.d_tip;
-    for (const PlantDesign& corner : {low, high, narrow}) {
+    for (const auto& r : ranges)
+      TIDE_CHECK(r.name != tip_ratio_name || r.lower > 0.0, tide::BoundsError,
+                 source << ": field 'bounds." << r.name << "' has the lower bound " << r.lower
+                        << "; expected a positive diameter-to-thickness ratio");
+    // Every corner of the tower's four coordinates (the extreme walls and diameters meet only
+    // there), with the blade coordinates all at their lower or all at their upper bounds.
+    const Eigen::VectorXd lo = lower(), hi = upper();
+    for (unsigned corner = 0; corner < 32u; ++corner) {
+      Eigen::VectorXd x = (corner & 16u) ? hi : lo;
+      for (int i = 0; i < 4; ++i) x(i) = (corner >> i) & 1u ? hi(i) : lo(i);
       try {
-        validate(corner);
+        validate(design_of(x));
       } catch (const tide::BoundsError& e) {
         TIDE_CHECK(false, tide::BoundsError,
                    source << ": field 'bounds' admits a design that is not physical: " << e.what());

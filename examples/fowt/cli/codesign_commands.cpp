@@ -31,9 +31,9 @@ struct CodesignArgs {
   std::uint64_t seed = 1;
   int popsize = 0;
   double sigma0 = 0.2;
-  std::int64_t max_evaluations = 600;
+  std::int64_t max_evaluations = 1000;  ///< tower-only runs end on TolFun near 520 (docs/results.md)
   bool budget_given = false;  ///< --max-evaluations was typed (a resumed run keeps its own otherwise)
-  double tol_fun = 1e-4;
+  double tol_fun = 1e-3;  ///< 20x the inner loop's noise (docs/decisions/codesign-termination.md)
   double tol_x = 1e-4;
   std::string design_space;
   tide::codesign::LaunchOptions launch;
@@ -217,8 +217,8 @@ const fowt::cli::Registration codesign{{
       sub.add_option("--sigma0", a->sigma0, "initial step, a fraction of each variable's range (default 0.2)");
       const CLI::Option* budget = sub.add_option(
           "--max-evaluations", a->max_evaluations,
-          "AEP evaluations at most (default 600; with --resume: the run's own unless given, which may extend it)");
-      sub.add_option("--tol-fun", a->tol_fun, "CMA-ES TolFun on the AEP [GWh] (default 1e-4)");
+          "AEP evaluations at most (default 1000; with --resume: the run's own unless given, which may extend it)");
+      sub.add_option("--tol-fun", a->tol_fun, "CMA-ES TolFun on the AEP [GWh] (default 1e-3)");
       sub.add_option("--tol-x", a->tol_x, "CMA-ES TolX, a fraction of each range (default 1e-4)");
       sub.add_option("--design-space", a->design_space, "design space JSON (bounds, initial point, constraints)");
       sub.add_option("--db", a->launch.db, "new archive (SQLite; must not exist)");

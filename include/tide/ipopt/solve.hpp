@@ -339,9 +339,16 @@ inline void check_option_file(const Options& options = {}) {
   detail::apply_option_file(*app, path, entries);
 }
 
+/// The bound pushes tide gives a warm start (Ipopt's warm_start_bound_push,
+/// warm_start_mult_bound_push, warm_start_slack_bound_push) unless the options set
+/// them. Ipopt's default, 1e-3, moves a converged point off its active bounds and
+/// costs the re-solve of a nearby problem about 3 of its 14 iterations (FOWT co-design:
+/// 13.7 -> 10.6 iterations per solve, the same optima; docs/results.md).
+inline constexpr double warm_start_push = 1e-6;
+
 /// Solves `problem` with Ipopt. With `warm_start` (a result of the same NLP),
-/// Ipopt starts from its primal-dual point (warm_start_init_point = yes unless
-/// the options say otherwise).
+/// Ipopt starts from its primal-dual point (warm_start_init_point = yes and the
+/// pushes warm_start_push unless the options say otherwise).
 /// @throws OptionError for an unknown option, a wrong type or a rejected value,
 /// or an option file that cannot be read or holds a bad entry (see the file comment);
 /// for an output_file that cannot be opened for appending.
@@ -351,8 +358,12 @@ nlp::Result solve(N& problem, const Options& options = {}, const nlp::Result* wa
   const std::string option_file = option_file_of(options);
   const std::vector<FileOption> file_entries = read_option_file(option_file);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = detail::quiet_application();
-  if (warm_start != nullptr && !options.contains("warm_start_init_point"))
-    detail::apply_option(*app, "warm_start_init_point", std::string("yes"));
+  if (warm_start != nullptr) {
+    if (!options.contains("warm_start_init_point"))
+      detail::apply_option(*app, "warm_start_init_point", std::string("yes"));
+    for (const char* push : {"warm_start_bound_push", "warm_start_mult_bound_push", "warm_start_slack_bound_push"})
+      if (!options.contains(push)) detail::apply_option(*app, push, warm_start_push);
+  }
   std::string output_file;
   for (const auto& [name, value] : options.entries()) {
     if (name == "option_file_name") continue;

@@ -31,10 +31,10 @@ TEST(FowtCodesign, CheckRejectsAConstraintViolationAndRecordsTheMasses) {
   const double expected = fowt::tower_mass_properties(fowt::tower_geometry(fowt::TowerDesign{})).mass;
   EXPECT_NEAR(mass, expected, 1e-9 * expected);
   Eigen::VectorXd x = space.initial();
-  x(1) = 0.007;  // t_tip inside the box, but D/t at the tip 3.87 / 0.007 = 553 > 500
+  x(0) = 0.015;  // t_base inside the box, but thinner than the top wall (3.87 / 203.7 = 19 mm)
   const auto thin = study.check(x);
   EXPECT_FALSE(thin.feasible);
-  EXPECT_NE(thin.reason.find("D/t"), std::string::npos) << thin.reason;
+  EXPECT_NE(thin.reason.find("thickness at the tower tip"), std::string::npos) << thin.reason;
 }
 
 TEST(FowtCodesign, AWarmStartFromANearbyDesignReachesTheSameOptimumInFewerIterations) {

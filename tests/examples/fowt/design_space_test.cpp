@@ -40,10 +40,11 @@ constexpr double kStress45 = 45e6, kStress90 = 90e6;
 
 const TowerDesign kBaseline{0.027, 0.019, 3.87, 77.6};
 
-/// The default space with a box wide enough (t in [4, 80] mm, l in [60, 100] m) that the
-/// constraints, not the box, decide: the default box already stops at the limits that bound
-/// one coordinate alone (D/t at the base, the tip clearance).
-DesignSpace wide_box(DesignSpace s = DesignSpace::defaults()) {
+/// The default space in wall thicknesses with a box wide enough (t in [4, 80] mm, l in
+/// [60, 100] m) that the constraints, not the box, decide: the default box already stops at
+/// the limits that bound one coordinate alone (D/t at the base, the tip clearance).
+DesignSpace wide_box(DesignSpace s = DesignSpace::defaults(DesignVariables::Tower,
+                                                           fowt::TipWall::Thickness)) {
   for (auto& r : s.ranges) {
     if (r.name == "t_base" || r.name == "t_tip") r.lower = 0.004, r.upper = 0.08;
     if (r.name == "length") r.lower = 60.0;
@@ -112,7 +113,7 @@ TEST(DesignSpace, PaperOptimaAndBaselineLieInsideTheDefaultLimits) {
 }
 
 TEST(DesignSpace, DiameterToThicknessLimitsInClosedForm) {
-  const DesignSpace s = wide_box(DesignSpace::defaults(DesignVariables::Tower));
+  const DesignSpace s = wide_box();
   TowerDesign t = kPaperTower;
   t.t_base = 6.5 / 120.0;  // exactly D/t = 120 at the base
   EXPECT_EQ(s.violation(plant(t), kStress45), std::nullopt);
@@ -305,23 +306,49 @@ TEST(DesignSpace, InvalidOrOutOfBoxDesignsAreViolationsNotThrows) {
 }
 
 TEST(DesignSpace, DesignVectorRoundTrip) {
+  // The default top wall is its D/t ratio: t_tip = d_tip / ratio.
   const DesignSpace tower = DesignSpace::defaults(DesignVariables::Tower);
   ASSERT_EQ(tower.dimension(), 4);
-  EXPECT_EQ(tower.names(), (std::vector<std::string>{"t_base", "t_tip", "d_tip", "length"}));
-  const Eigen::Vector4d x(0.042, 0.012, 4.95, 83.04);
+  EXPECT_EQ(tower.names(),
+            (std::vector<std::string>{"t_base", "d_to_t_tip", "d_tip", "length"}));
+  const Eigen::Vector4d x(0.042, 4.95 / 0.012, 4.95, 83.04);
   const PlantDesign d = tower.design_of(x);
-  EXPECT_EQ(d.tower.t_tip, 0.012);
+  EXPECT_NEAR(d.tower.t_tip, 0.012, 1e-16);
+  EXPECT_EQ(d.tower.d_tip, 4.95);
   EXPECT_EQ(d.tower.length, 83.04);
   EXPECT_FALSE(d.blade.has_value());
-  EXPECT_EQ(tower.vector_of(d), Eigen::VectorXd(x));
-  EXPECT_EQ(tower.initial(), Eigen::VectorXd(Eigen::Vector4d(0.027, 0.019, 3.87, 77.6)));
-  // The box is what the one-coordinate constraints imply: D/t >= 120 at the base
-  // (6.5 / 120), D/t in [120, 500] at the tip over d_tip in [3, 6.5] (3 / 500 to
-  // 6.5 / 120), the 22 m tip clearance (63 + 22 - 12.4 = 72.6 m).
-  const Eigen::Vector4d lo(0.004, 3.0 / 500, 3.0, 72.6), hi(6.5 / 120, 6.5 / 120, 6.5, 100.0);
+  EXPECT_NEAR(tower.vector_of(d)(1), x(1), 1e-12 * x(1));
+  const Eigen::VectorXd start = tower.initial();
+  EXPECT_EQ(start(0), 0.027);
+  EXPECT_NEAR(start(1), 3.87 / 0.019, 1e-12);
+  EXPECT_EQ(tower.design_of(start).tower.t_tip, 0.019);
+  // The box is what the one-coordinate constraints imply: D/t in [120, 500] at the base
+  // (6.5 / 500 to 6.5 / 120) and at the tip, the 22 m tip clearance (63 + 22 - 12.4 m).
+  const Eigen::Vector4d lo(6.5 / 500, 120.0, 3.0, 72.6), hi(6.5 / 120, 500.0, 6.5, 100.0);
   for (int i = 0; i < 4; ++i) {
     EXPECT_NEAR(tower.lower()(i), lo(i), 1e-12) << i;
     EXPECT_NEAR(tower.upper()(i), hi(i), 1e-12) << i;
+  }
+  // With the top wall as a thickness: its box is D/t in [120, 500] over d_tip in [3, 6.5]
+  // (3 / 500 to 6.5 / 120), and the coordinates are the design's own.
+  const DesignSpace by_thickness =
+      DesignSpace::defaults(DesignVariables::Tower, fowt::TipWall::Thickness);
+  EXPECT_EQ(by_thickness.names(),
+            (std::vector<std::string>{"t_base", "t_tip", "d_tip", "length"}));
+  const Eigen::Vector4d xt(0.042, 0.012, 4.95, 83.04);
+  EXPECT_EQ(by_thickness.design_of(xt).tower.t_tip, 0.012);
+  EXPECT_EQ(by_thickness.vector_of(by_thickness.design_of(xt)), Eigen::VectorXd(xt));
+  EXPECT_NEAR(by_thickness.lower()(1), 3.0 / 500, 1e-15);
+  EXPECT_NEAR(by_thickness.upper()(1), 6.5 / 120, 1e-15);
+  // Every point of the D/t box satisfies D/t at both ends (the corners included).
+  for (unsigned c = 0; c < 16u; ++c) {
+    Eigen::Vector4d y;
+    for (int i = 0; i < 4; ++i) y(i) = (c >> i) & 1u ? hi(i) : lo(i);
+    for (const auto& r : tower.evaluate(tower.design_of(y), 45e6)) {
+      if (r.name.rfind("d_to_t", 0) == 0) {
+        EXPECT_TRUE(r.satisfied) << r.detail;
+      }
+    }
   }
   // Each end of the box is on its constraint: just beyond it the design is infeasible.
   TowerDesign thick = kBaseline;
@@ -412,7 +439,7 @@ TEST_F(DesignSpaceFile, ValidFileWithOverrides) {
   EXPECT_EQ(s.lower()(9), 1.0);
   EXPECT_EQ(s.initial()(0), 0.03);
   EXPECT_EQ(s.initial()(6), 6.0);
-  EXPECT_EQ(s.initial()(1), 0.019);  // default kept
+  EXPECT_NEAR(s.initial()(1), 3.87 / 0.019, 1e-12);  // default kept
   EXPECT_EQ(s.constraints.d_to_t->min, 120.0);
   EXPECT_EQ(s.constraints.d_to_t->max, 450.0);
   EXPECT_FALSE(s.constraints.taper);
@@ -421,7 +448,7 @@ TEST_F(DesignSpaceFile, ValidFileWithOverrides) {
   EXPECT_EQ(s.constraints.buckling->gamma_f, 1.2);
   EXPECT_EQ(s.constraints.buckling->gamma_m1, 1.1);
   // Every constraint relaxed in the file: no rows; a design violating all four passes.
-  const DesignSpace none = DesignSpace::load(write("none.json", R"({"bounds":
+  const DesignSpace none = DesignSpace::load(write("none.json", R"({"tip_wall": "thickness", "bounds":
       {"t_base": [0.004, 0.08], "t_tip": [0.004, 0.08], "length": [60, 100]}, "constraints":
       {"d_to_t": null, "taper": false, "tip_clearance_m": null, "buckling": null}})"));
   const PlantDesign bad = plant({0.06, 0.07, 3.87, 65.0});  // D/t 108, thickening, clearance 14.4
@@ -449,6 +476,10 @@ TEST_F(DesignSpaceFile, BadContentNamesTheFieldAndValue) {
   EXPECT_TRUE(contains(m, "constraints.buckling.clas")) << m;
   m = parse_error(R"({"bounds": {"twist_4": [0, 1]}})");  // a blade variable of "tower"
   EXPECT_TRUE(contains(m, "bounds.twist_4")) << m;
+  m = parse_error(R"({"bounds": {"t_tip": [0.006, 0.05]}})");  // the top wall is its D/t
+  EXPECT_TRUE(contains(m, "bounds.t_tip") && contains(m, "d_to_t_tip")) << m;
+  m = parse_error(R"({"tip_wall": "ratio"})");
+  EXPECT_TRUE(contains(m, "tip_wall") && contains(m, "thickness")) << m;
   m = parse_error("{not json");
   EXPECT_TRUE(contains(m, "bad.json") && contains(m, "not valid JSON")) << m;
 
@@ -460,6 +491,10 @@ TEST_F(DesignSpaceFile, BadContentNamesTheFieldAndValue) {
   EXPECT_TRUE(contains(m, "initial.length") && contains(m, "120")) << m;
   m = bounds_error(R"({"bounds": {"length": [60, 100]}, "initial": {"length": 65}})");  // clearance 14.4 m < 22 m
   EXPECT_TRUE(contains(m, "bad.json") && contains(m, "initial") && contains(m, "clearance")) << m;
+  m = bounds_error(R"({"bounds": {"d_to_t_tip": [-10, 500]}})");
+  EXPECT_TRUE(contains(m, "bounds.d_to_t_tip") && contains(m, "-10")) << m;
+  m = bounds_error(R"({"bounds": {"d_to_t_tip": [1.5, 500]}})");  // t_tip > d_tip / 2
+  EXPECT_TRUE(contains(m, "bounds") && contains(m, "not physical")) << m;
   m = bounds_error(R"({"constraints": {"buckling": {"gamma_f": 0.5}}})");
   EXPECT_TRUE(contains(m, "constraints.buckling.gamma_f") && contains(m, "0.5")) << m;
 
