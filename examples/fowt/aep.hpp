@@ -4,11 +4,13 @@
 /// from the bin's OLOC, bins solved in parallel worker processes.
 ///
 /// Layer: examples/fowt; uses inner_loop.hpp, process_pool.hpp, wind.hpp.
+/// Still water by default; AepOptions::waves puts every bin in a seeded JONSWAP sea.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <thread>
@@ -36,6 +38,12 @@ struct AepOptions {
   /// m_p + m_t that the ballast rule keeps (spec c.4): the OC3 value by default;
   /// the paper's Table 5 implies 7,816.5 t [kg].
   double ballast_total_mass = platform.platform_plus_tower_mass;
+  /// Sea state of every bin: still water by default; with waves bin j sees the realisation
+  /// of seed bin_wave_seed(waves.seed, j) (inner_loop.hpp).
+  BinWaves waves{};
+  /// Optional: called in the worker on each converged bin's solution; what it returns comes
+  /// back in AepResult::records (how `fowt fatigue` gets the stress histories).
+  std::function<nlohmann::json(const OlocSolution&)> bin_record;
 };
 
 struct AepResult {
@@ -44,6 +52,7 @@ struct AepResult {
   bool complete = false;    ///< every bin converged (success or acceptable level)
   double seconds = 0;       ///< wall time of the whole AEP
   std::vector<double> failed_winds;
+  std::vector<nlohmann::json> records;  ///< per bin: AepOptions::bin_record's result, or null
 };
 
 inline nlohmann::json bin_to_json(const BinResult& b) {
@@ -111,14 +120,16 @@ inline AepResult compute_aep(const PlantDesign& design, const AepOptions& option
     bool have_previous = false;
     for (int j = c * chain; j < std::min(wind_bin_count, (c + 1) * chain); ++j) {
       BinResult b;
+      nlohmann::json record;
       try {
         PlantOptions po;
         po.mooring = options.method.mooring;
         po.ballast_total_mass = options.ballast_total_mass;
         const double u = bins.speed[static_cast<std::size_t>(j)];
-        const auto s = solve_oloc_for(make_bin_plant(design, tables, u, po), u, options.settings,
-                                      options.method, have_previous ? &previous : nullptr);
+        const auto s = solve_oloc_for(make_bin_plant(design, tables, u, po, bin_wave_field(options.waves, j)),
+                                      u, options.settings, options.method, have_previous ? &previous : nullptr);
         b = s.summary;
+        if (options.bin_record && s.summary.converged()) record = options.bin_record(s);
         have_previous = options.warm_start && s.summary.converged();
         if (have_previous) previous = s.ocp.nlp;
       } catch (const std::exception& e) {
@@ -129,6 +140,7 @@ inline AepResult compute_aep(const PlantDesign& design, const AepOptions& option
       }
       b.weight = bins.weight[static_cast<std::size_t>(j)];
       out.push_back(bin_to_json(b));
+      if (!record.is_null()) out.back()["record"] = std::move(record);
     }
     return out.dump();
   });
@@ -142,16 +154,20 @@ inline AepResult compute_aep(const PlantDesign& design, const AepOptions& option
   AepResult r;
   for (int j = 0; j < wind_bin_count; ++j) {
     BinResult b;
+    nlohmann::json record;
     if (lines[static_cast<std::size_t>(j)].empty()) {
       b.wind_mps = bins.speed[static_cast<std::size_t>(j)];
       b.weight = bins.weight[static_cast<std::size_t>(j)];
       b.status = tide::nlp::Status::InternalError;
       b.message = "the worker process solving this bin died before reporting it";
     } else {
-      b = bin_from_json(nlohmann::json::parse(lines[static_cast<std::size_t>(j)]));
+      auto line = nlohmann::json::parse(lines[static_cast<std::size_t>(j)]);
+      b = bin_from_json(line);
+      if (line.contains("record")) record = std::move(line["record"]);
     }
     if (!b.converged()) r.failed_winds.push_back(b.wind_mps);
     r.bins.push_back(b);
+    r.records.push_back(std::move(record));
   }
   r.aep_gwh = aep_gwh_of(r.bins);
   r.complete = r.failed_winds.empty();

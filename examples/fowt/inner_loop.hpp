@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -74,11 +75,35 @@ inline std::shared_ptr<const RotorTables> rotor_tables_of(const PlantDesign& des
       build_rotor_tables(design.blade ? blade_from_design(*design.blade) : baseline_blade()));
 }
 
-/// Builds the plant of `design` under the bin's 100-s wind profile.
+/// Builds the plant of `design` under the bin's 100-s wind profile (and the bin's waves;
+/// null: still water).
 inline FowtPlant make_bin_plant(const PlantDesign& design, std::shared_ptr<const RotorTables> tables,
-                                double nominal_wind, const PlantOptions& options) {
+                                double nominal_wind, const PlantOptions& options,
+                                std::shared_ptr<const WaveField> waves = nullptr) {
   return FowtPlant(design, std::move(tables),
-                   WindProfile::paper_family(nominal_wind, design.tower.length), options);
+                   WindProfile::paper_family(nominal_wind, design.tower.length), options, std::move(waves));
+}
+
+/// The sea state of the bins' OLOC (spec e.2): still water unless enabled.
+struct BinWaves {
+  bool enabled = false;                 ///< false: still water (the default; the AEP of the paper)
+  SeaState sea{};                       ///< JONSWAP Hs 6 m, Tp 10 s, gamma from IEC 61400-3
+  std::uint32_t seed = WaveOptions{}.seed;  ///< base seed; bin j uses bin_wave_seed(seed, j)
+};
+
+/// Seed of the wave realisation of bin j (j = 0 for the 3 m/s bin, u_j = 3 + j m/s): the
+/// base seed plus j (mod 2^32), so every bin sees its own sea and a bin's sea does not depend
+/// on which bins are solved with it (docs/decisions/fatigue.md).
+inline std::uint32_t bin_wave_seed(std::uint32_t base, int bin) {
+  return base + static_cast<std::uint32_t>(bin);
+}
+
+/// The wave field of bin j (null when the waves are off).
+inline std::shared_ptr<const WaveField> bin_wave_field(const BinWaves& waves, int bin) {
+  if (!waves.enabled) return nullptr;
+  WaveOptions o;
+  o.seed = bin_wave_seed(waves.seed, bin);
+  return std::make_shared<const WaveField>(waves.sea, o);
 }
 
 /// The same with the default plant options and the given mooring model.
