@@ -38,6 +38,8 @@
 #include "fowt/oloc_output.hpp"
 #include "fowt/process_pool.hpp"
 #include "fowt/aep.hpp"
+#include "fowt/rainflow.hpp"
+#include "fowt/fatigue.hpp"
 
 #include "fowt/shell_buckling.hpp"
 #include "fowt/design_space.hpp"

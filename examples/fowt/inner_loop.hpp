@@ -176,7 +176,13 @@ inline OlocSolution solve_oloc_for(const FowtPlant& plant, double nominal_wind,
                tide::OptionError,
                "OLOC: stress station " << stations.stations[static_cast<std::size_t>(k)] << "; expected 0 to "
                                        << plant.stress_station_count() - 1);
-  const OlocInitialPoint start = oloc_initial_point(plant, plant.wind().speed(0.0), settings);
+  // In waves the initial state is the still-water operating point: balancing the wave load
+  // of t = 0 statically would offset the platform by tens of metres (docs/decisions/fatigue.md).
+  const OlocInitialPoint start =
+      plant.morison().has_waves()
+          ? oloc_initial_point(FowtPlant(design, plant.rotor_tables(), plant.wind(), plant.options()),
+                               plant.wind().speed(0.0), settings)
+          : oloc_initial_point(plant, plant.wind().speed(0.0), settings);
   const auto options = tide::ipopt::Options()
                            .set("tol", method.tolerance)
                            .set("max_iter", method.max_iterations)
