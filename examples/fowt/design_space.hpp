@@ -305,9 +305,10 @@ struct DesignSpace {
     const Eigen::VectorXd x = vector_of(design);
     for (int i = 0; i < dimension(); ++i) {
       const auto& r = ranges[static_cast<std::size_t>(i)];
+      const std::string unit = r.unit.empty() ? "" : " " + r.unit;
       if (!(x(i) >= r.lower && x(i) <= r.upper))
-        return r.name + " " + fmt(x(i)) + " " + r.unit + " outside the bounds [" + fmt(r.lower) +
-               ", " + fmt(r.upper) + "] " + r.unit;
+        return r.name + " " + fmt(x(i)) + unit + " outside the bounds [" + fmt(r.lower) + ", " +
+               fmt(r.upper) + "]" + unit;
     }
     for (const auto& row : evaluate(design, stress_limit_pa))
       if (!row.satisfied) return row.detail;

@@ -11,6 +11,7 @@
 #include "common.hpp"
 #include "fowt/aep.hpp"
 #include "fowt/inner_loop.hpp"
+#include "fowt/power_curve.hpp"
 #include "fowt/process_pool.hpp"
 #include "fowt/simulate.hpp"
 #include "registry.hpp"
@@ -53,38 +54,14 @@ int run_power_curve(const GlobalOptions& g, const StudyArgs& a, std::ostream& ou
   settings.stress_limit = a.stress_limit_mpa * 1e6;
   settings.horizon = a.horizon;
   const auto method = method_of(a);
-  const auto lines = fowt::run_in_processes(
-      fowt::wind_bin_count, workers_of(a.workers),
-      [&](int j) -> std::string {
-        const double u = 3.0 + j;
-        fowt::BinResult b;
-        try {
-          fowt::PlantOptions po;
-          po.mooring = method.mooring;
-          const fowt::FowtPlant plant(d, tables, fowt::WindProfile::steady(u), po);
-          b = fowt::solve_oloc_for(plant, u, settings, method).summary;
-          b.hub_wind_mps = u;
-        } catch (const std::exception& e) {
-          b.wind_mps = b.hub_wind_mps = u;
-          b.message = e.what();
-        }
-        return fowt::bin_to_json(b).dump();
-      });
+  const std::vector<fowt::BinResult> curve = fowt::steady_power_curve(d, tables, settings, method, a.workers);
   nlohmann::json points = nlohmann::json::array();
   bool all = true;
   std::ostringstream csv;
   csv << "wind_mps,p_out_w,status,max_stress_pa\n";
   std::ostringstream text;
   if (!g.json) text << "Power curve (steady hub wind, " << a.horizon << " s, stress limit " << a.stress_limit_mpa << " MPa)\n";
-  for (int j = 0; j < fowt::wind_bin_count; ++j) {
-    fowt::BinResult b;
-    if (lines[static_cast<std::size_t>(j)].empty()) {
-      b.wind_mps = b.hub_wind_mps = 3.0 + j;
-      b.status = tide::nlp::Status::InternalError;
-      b.message = "the worker process died before reporting this wind";
-    } else {
-      b = fowt::bin_from_json(nlohmann::json::parse(lines[static_cast<std::size_t>(j)]));
-    }
+  for (const fowt::BinResult& b : curve) {
     all = all && b.converged();
     points.push_back(fowt::bin_to_json(b));
     csv << b.hub_wind_mps << "," << b.p_out_w << "," << tide::nlp::to_string(b.status) << "," << b.max_stress_pa << "\n";
