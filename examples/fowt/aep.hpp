@@ -38,6 +38,8 @@ struct AepOptions {
   /// m_p + m_t that the ballast rule keeps (spec c.4): the OC3 value by default;
   /// the paper's Table 5 implies 7,816.5 t [kg].
   double ballast_total_mass = platform.platform_plus_tower_mass;
+  /// Where the tower's wind drag acts (model.hpp): the spec's model has it in both.
+  TowerDragUse tower_drag = TowerDragUse::DynamicsAndStress;
   /// Sea state of every bin: still water by default; with waves bin j sees the realisation
   /// of seed bin_wave_seed(waves.seed, j) (inner_loop.hpp).
   BinWaves waves{};
@@ -125,6 +127,7 @@ inline AepResult compute_aep(const PlantDesign& design, const AepOptions& option
         PlantOptions po;
         po.mooring = options.method.mooring;
         po.ballast_total_mass = options.ballast_total_mass;
+        po.tower_drag = options.tower_drag;
         const double u = bins.speed[static_cast<std::size_t>(j)];
         const auto s = solve_oloc_for(make_bin_plant(design, tables, u, po, bin_wave_field(options.waves, j)),
                                       u, options.settings, options.method, have_previous ? &previous : nullptr);

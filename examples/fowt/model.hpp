@@ -21,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include <Eigen/Dense>
 #include <tide/ad/ad.hpp>
@@ -60,12 +61,37 @@ struct ControlIndex {
   static constexpr int blade_pitch_rate = 1;       ///< d theta_b / dt [rad/s]
 };
 
+/// Where the tower's wind drag F_tw acts: in the equations of motion (surge force and pitch
+/// moment) and in the bending stress (spec b.3, c.3), in one of them, or nowhere. The spec's
+/// model has both; the others measure what the paper's unstated choice is worth
+/// (docs/results.md, the baseline AEP gap).
+enum class TowerDragUse { DynamicsAndStress, DynamicsOnly, StressOnly, None };
+
+inline std::string to_string(TowerDragUse u) {
+  switch (u) {
+    case TowerDragUse::DynamicsAndStress: return "both";
+    case TowerDragUse::DynamicsOnly: return "dynamics";
+    case TowerDragUse::StressOnly: return "stress";
+    case TowerDragUse::None: return "none";
+  }
+  return "?";
+}
+
+/// "both", "dynamics", "stress" or "none". @throws tide::OptionError naming the value
+inline TowerDragUse tower_drag_use_from_string(const std::string& s) {
+  for (const auto u : {TowerDragUse::DynamicsAndStress, TowerDragUse::DynamicsOnly,
+                       TowerDragUse::StressOnly, TowerDragUse::None})
+    if (s == to_string(u)) return u;
+  tide::detail::throw_error<tide::OptionError>("tower drag '" + s.substr(0, 40) +
+                                               "'; expected both, dynamics, stress or none");
+}
+
 /// Modelling options of the plant (defaults: the paper's model as in spec b).
 struct PlantOptions {
   MooringModelKind mooring = MooringModelKind::Catenary;  ///< catenary (reference) or the NN
   bool rigorous_coriolis = false;  ///< false: the paper's C_A; true: Kirchhoff S (M + A) nu
   bool aerodynamics = true;        ///< rotor thrust and torque (false: parked, no wind loads)
-  bool tower_drag = true;          ///< wind drag on the tower
+  TowerDragUse tower_drag = TowerDragUse::DynamicsAndStress;  ///< where F_tw acts
   bool linear_damping = true;      ///< OC3 additional linear damping
   bool morison_drag = true;        ///< Morison viscous drag and wave inertia
   int morison_strips = 120;        ///< strips along the draft (>= 60)
@@ -219,7 +245,7 @@ class FowtPlant {
       a.torque = q * rna.rotor_radius * a.cq;
       a.power = a.torque * omega;
     }
-    if (options_.aerodynamics && options_.tower_drag) {
+    if (options_.aerodynamics && options_.tower_drag != TowerDragUse::None) {
       const T ut = hub_wind * props_.tower_mid_shear * c - (vx + props_.tower_mid_distance * wy);
       a.tower_drag = 0.5 * environment.rho_air * rna.tower_drag_coefficient *
                      props_.tower_frontal_area * abs(ut) * ut;
@@ -268,7 +294,9 @@ class FowtPlant {
     using std::sin;
     const auto& s = stations_[static_cast<std::size_t>(j)];
     const double grav = environment.g;
-    return s.stress_per_moment * (thrust * s.thrust_arm + tower_drag * s.drag_arm +
+    const bool drag = options_.tower_drag == TowerDragUse::DynamicsAndStress ||
+                      options_.tower_drag == TowerDragUse::StressOnly;
+    return s.stress_per_moment * (thrust * s.thrust_arm + (drag ? tower_drag * s.drag_arm : T(0.0)) +
                                   grav * sin(pitch) * s.weight_arm +
                                   grav * cos(pitch) * rna_offset_moment_);
   }
@@ -360,9 +388,13 @@ class FowtPlant {
     m = m + mo[2];
     // Aerodynamics (b.3).
     const auto a = aerodynamics_at(x, hub_wind);
-    fx = fx + a.thrust + a.tower_drag + extra_hub_force;
-    m = m + (a.thrust + extra_hub_force) * props_.rotor_distance +
-        a.tower_drag * props_.tower_mid_distance;
+    fx = fx + a.thrust + extra_hub_force;
+    m = m + (a.thrust + extra_hub_force) * props_.rotor_distance;
+    if (options_.tower_drag == TowerDragUse::DynamicsAndStress ||
+        options_.tower_drag == TowerDragUse::DynamicsOnly) {
+      fx = fx + a.tower_drag;
+      m = m + a.tower_drag * props_.tower_mid_distance;
+    }
     GeneralizedForces<T> f;
     f << fx, fz, m, a.torque - x(StateIndex::generator_torque);
     return f;

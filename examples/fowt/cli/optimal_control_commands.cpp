@@ -35,6 +35,7 @@ struct OlocArgs {
   int workers = 0;
   bool cold_start = false;
   double ballast_total_mass_t = fowt::platform.platform_plus_tower_mass / 1e3;
+  std::string tower_drag = "both";
   double wind = 11.0;
   std::string controls_file;
 };
@@ -152,6 +153,7 @@ int run_aep(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
   o.workers = a.workers;
   o.warm_start = !a.cold_start;
   o.ballast_total_mass = a.ballast_total_mass_t * 1e3;
+  o.tower_drag = fowt::tower_drag_use_from_string(a.tower_drag);
   const auto r = fowt::compute_aep(d, o);
   nlohmann::json bins = nlohmann::json::array();
   for (const auto& b : r.bins) bins.push_back(fowt::bin_to_json(b));
@@ -159,6 +161,7 @@ int run_aep(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
                    {"stress_limit_pa", o.settings.stress_limit},
                    {"stress_location", a.stress_location},
                    {"ballast_total_mass_kg", o.ballast_total_mass},
+                   {"tower_drag", a.tower_drag},
                    {"warm_start", o.warm_start},
                    {"energy_neutral_rotor", o.settings.energy_neutral_rotor},
                    {"method", a.method}, {"intervals", a.intervals}, {"nodes", a.nodes}, {"mooring", a.mooring},
@@ -248,6 +251,10 @@ const fowt::cli::Registration aep{{
                      "platform + tower mass the ballast rule keeps [t], 7600 to 7850 (default: the OC3 "
                      "value 7716.048; the paper's Table 5 implies 7816.5)")
           ->check(fowt::cli::number_in(OptionRanges::ballast_min_t, OptionRanges::ballast_max_t, "t"));
+      sub.add_option("--tower-drag", a->tower_drag,
+                     "where the tower's wind drag acts: both (default: dynamics and stress, spec b.3 and "
+                     "c.3) | dynamics | stress | none")
+          ->check(CLI::IsMember({"both", "dynamics", "stress", "none"}));
       return [a, &g](std::ostream& out) { return run_aep(g, *a, out); };
     },
     61}};

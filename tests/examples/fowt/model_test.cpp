@@ -135,6 +135,43 @@ TEST(Model, AeroOutputsAreConsistent) {
   EXPECT_TRUE(is_near(p.max_tower_stress(x, t), fowt::max_tower_stress(geo, loads), 1e-12, 0.0));
 }
 
+TEST(Model, TowerDragActsWhereTheOptionSays) {
+  // F_tw enters the surge force and the pitch moment (arm: CG to tower mid-height) and the
+  // bending moment below mid-height; each TowerDragUse keeps it in the places it names.
+  using fowt::TowerDragUse;
+  const auto plant = [](TowerDragUse u) {
+    fowt::PlantOptions o;
+    o.tower_drag = u;
+    return baseline_plant(fowt::WindProfile::steady(14.0), o);
+  };
+  const FowtPlant both = plant(TowerDragUse::DynamicsAndStress), dyn = plant(TowerDragUse::DynamicsOnly),
+                  stress = plant(TowerDragUse::StressOnly), none = plant(TowerDragUse::None);
+  std::mt19937 g(kSeed + 7);
+  const State x = random_state(g);
+  const auto a = both.aerodynamics(x, 3.0);
+  ASSERT_GT(a.tower_drag, 1e3);  // tens of kN at 14 m/s
+  EXPECT_EQ(none.aerodynamics(x, 3.0).tower_drag, 0.0);
+  EXPECT_EQ(stress.aerodynamics(x, 3.0).tower_drag, a.tower_drag);
+  const auto f_both = both.generalized_forces(x, 14.0, 3.0), f_dyn = dyn.generalized_forces(x, 14.0, 3.0);
+  const auto f_stress = stress.generalized_forces(x, 14.0, 3.0), f_none = none.generalized_forces(x, 14.0, 3.0);
+  EXPECT_EQ(f_both, f_dyn);
+  EXPECT_EQ(f_stress, f_none);
+  EXPECT_TRUE(is_near(f_both(0) - f_stress(0), a.tower_drag, 1e-9, 1e-6));
+  EXPECT_TRUE(is_near(f_both(1), f_stress(1), 1e-12, 1e-6));
+  EXPECT_TRUE(is_near(f_both(2) - f_stress(2), a.tower_drag * both.properties().tower_mid_distance, 1e-9, 1e-3));
+  // Stress at the base: the drag's moment F_tw l / 2 over the section modulus, only where kept.
+  const double thrust = 5e5, pitch = 0.05, drag = 4e4;
+  const double with = both.station_stress(0, thrust, drag, pitch);
+  const double without = both.station_stress(0, thrust, 0.0, pitch);
+  // Spec c.3: the baseline base section modulus is 0.8848 m^3 (4 digits), the arm l / 2 = 38.8 m.
+  EXPECT_TRUE(is_near(with - without, drag * 38.8 / 0.8848, 2e-4, 0.0));
+  EXPECT_EQ(stress.station_stress(0, thrust, drag, pitch), with);
+  EXPECT_EQ(dyn.station_stress(0, thrust, drag, pitch), without);
+  EXPECT_EQ(none.station_stress(0, thrust, drag, pitch), without);
+  EXPECT_EQ(fowt::tower_drag_use_from_string("dynamics"), TowerDragUse::DynamicsOnly);
+  EXPECT_THROW(fowt::tower_drag_use_from_string("sideways"), tide::OptionError);
+}
+
 TEST(Model, DynamicsKinematicsAndControls) {
   const auto p = baseline_plant(fowt::WindProfile::steady(12.0));
   std::mt19937 g(kSeed + 2);
