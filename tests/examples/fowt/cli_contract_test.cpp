@@ -126,6 +126,15 @@ TEST_F(FowtContract, EveryNumberIsCheckedAndTheMessageQuotesWhatWasTyped) {
       {"decay --dof surge --amplitude 0", {"--amplitude", "0"}},
       {"decay --dof heave --amplitude 50", {"--amplitude", "50", "heave"}},
       {"decay --amplitude nan", {"--amplitude", "nan"}},
+      {"aep --tower-drag sideways", {"--tower-drag", "sideways"}},
+      {"sensitivity --step 0", {"--step", "0", "0.001 to 0.5"}},
+      {"sensitivity --step nan", {"--step", "nan"}},
+      {"sensitivity --stress-limit 0", {"--stress-limit", "0"}},
+      {"stress-study", {"--designs", "required"}},
+      {"stress-study --designs d.json --limits 45,0", {"--limits", "0", "1 to 1000"}},
+      {"stress-study --designs d.json --limits 45,nan", {"--limits", "nan"}},
+      {"stress-study --designs missing.json", {"missing.json", "not a regular file"}},
+      {"stress-study --designs d.json --horizon 0", {"--horizon", "0"}},
   };
   for (const auto& c : cases) expect_bad_input(run(c.args), c.args, c.needles);
 }
