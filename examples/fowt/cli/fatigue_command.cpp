@@ -83,6 +83,16 @@ std::pair<std::vector<double>, std::vector<double>> base_stress_history(const fo
   return {times, out};
 }
 
+/// D_life at ultimate strength `limit`, or null where a cycle's |mean| reaches it (infinite
+/// damage). Cycles whose peak exceeds `limit` count with N < 1: a number, though the tower
+/// would fail statically.
+nlohmann::json damage_at(const std::vector<fowt::FatigueBin>& bins, double limit, const fowt::FatigueSettings& s) {
+  for (const auto& b : bins)
+    for (const auto& c : b.cycles)
+      if (std::abs(c.mean) >= limit || std::abs(s.fixed_mean) >= limit) return nullptr;
+  return fowt::lifetime_damage(bins, limit, s);
+}
+
 /// The design strength and what goes with it for one S-N slope.
 nlohmann::json slope_json(const std::vector<fowt::FatigueBin>& bins, fowt::FatigueSettings s, double limit) {
   const auto r = fowt::design_strength(bins, s);
@@ -90,8 +100,7 @@ nlohmann::json slope_json(const std::vector<fowt::FatigueBin>& bins, fowt::Fatig
                    {"design_strength_pa", r.ultimate},
                    {"static_governs", r.static_governs},
                    {"bisection_iterations", r.iterations}};
-  j["damage_at_stress_limit"] =
-      limit > r.lower_bound ? nlohmann::json(fowt::lifetime_damage(bins, limit, s)) : nlohmann::json(nullptr);
+  j["damage_at_stress_limit"] = damage_at(bins, limit, s);
   return j;
 }
 
@@ -209,9 +218,7 @@ int run_fatigue(const GlobalOptions& g, const FatigueArgs& a, std::ostream& out)
   nlohmann::json j{{"design_strength_pa", headline.ultimate},
                    {"sn_slope", a.sn_slope},
                    {"static_governs", headline.static_governs},
-                   {"damage_at_stress_limit", limit > headline.lower_bound
-                                                  ? nlohmann::json(fowt::lifetime_damage(bins, limit, fs))
-                                                  : nlohmann::json(nullptr)},
+                   {"damage_at_stress_limit", damage_at(bins, limit, fs)},
                    {"stress_limit_pa", limit},
                    {"max_base_stress_pa", headline.lower_bound},
                    {"fixed_mean_pa", fs.fixed_mean},
@@ -265,6 +272,10 @@ int run_fatigue(const GlobalOptions& g, const FatigueArgs& a, std::ostream& out)
           << (s["static_governs"].get<bool>() ? " (the peak stress: static strength governs)" : "") << "\n";
     out << "  m = " << std::defaultfloat << a.sn_slope << " (--sn-slope): " << std::fixed << std::setprecision(3)
         << headline.ultimate / 1e6 << " MPa\n";
+    out << "D_life at S_ult = the stress limit " << std::defaultfloat << a.stress_limit_mpa << " MPa: "
+        << (j["damage_at_stress_limit"].is_null() ? std::string("infinite (a cycle's mean reaches it)")
+                                                  : fowt::cli::show(j["damage_at_stress_limit"].get<double>()))
+        << "\n" << std::fixed;
     out << std::setprecision(1) << "AEP " << std::setprecision(4) << r.aep_gwh << " GWh"
         << (complete ? "" : " (INCOMPLETE: failed bins excluded)") << ", " << std::setprecision(1) << r.seconds
         << " s wall\n";
