@@ -92,7 +92,9 @@ TEST(FowtFatigueCli, CoarseRunIsConsistent) {
     const auto& s = j.at("slopes")[k];
     EXPECT_EQ(s.at("sn_slope").get<double>(), 3.0 + static_cast<double>(k));
     EXPECT_GE(s.at("design_strength_pa").get<double>(), peak);
-    if (k > 0) EXPECT_LT(s.at("design_strength_pa").get<double>(), previous) << "steeper S-N, lower strength";
+    if (k > 0) {
+      EXPECT_LT(s.at("design_strength_pa").get<double>(), previous) << "steeper S-N, lower strength";
+    }
     previous = s.at("design_strength_pa");
   }
   EXPECT_DOUBLE_EQ(j.at("slopes")[1].at("design_strength_pa").get<double>(), strength);
