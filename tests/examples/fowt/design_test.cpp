@@ -129,7 +129,7 @@ TEST(Design, MalformedFilesGetParseErrors) {
       },
       "blade.twist_deg");
   expect_error_containing<tide::ParseError>([] { fowt::load_design("/nonexistent/design.json"); },
-                                            "cannot be opened");
+                                            "cannot be found");
   // Well-formed but out of range: a BoundsError naming the field.
   expect_error_containing<tide::BoundsError>(
       [] {
