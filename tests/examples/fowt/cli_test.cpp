@@ -130,7 +130,7 @@ TEST_F(FowtCli, BadInputExitsWithTwoAndAMessage) {
   const Case cases[] = {{"--design " + bad + " tower", "tower.t_base"},
                         {"--design " + tip + " tower", "tower.d_tip"},
                         {"--design " + malformed + " tower", "not valid JSON"},
-                        {"--design /nonexistent.json tower", "cannot be opened"},
+                        {"--design /nonexistent.json tower", "cannot be found"},
                         {"equilibrium --wind 30", "outside its range"},
                         {"decay --dof yaw", "yaw"},
                         {"tower --no-such-option", "no-such-option"},
