@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   app.add_option("--resume", launch.resume, "archive of a stopped run to continue");
   app.add_option("--workers", launch.workers, "local worker processes (0 = all cores)")->capture_default_str();
   app.add_option("--backend", launch.backend, "auto | local | mpi")->capture_default_str();
+  app.add_option("--rank-timeout", launch.rank_timeout_s,
+                 "MPI: seconds after which a silent worker rank's job is re-run (mpirun --enable-recovery)")
+      ->capture_default_str();
   app.add_option("--seed", seed, "CMA-ES seed")->capture_default_str();
   app.add_option("--popsize", population, "CMA-ES population (0 = 4 + 3 ln n)")->capture_default_str();
   app.add_option("--sigma0", sigma0, "initial step, a fraction of the box width")->capture_default_str();

@@ -3,6 +3,8 @@
 # Usage: cli_checks.sh CASE BINARY [MPIEXEC]
 #   kill-resume   a run killed with SIGKILL mid-generation and resumed ends bit-identical to an uninterrupted run
 #   mpi           mpirun -n 3 gives the same archive and result as the local backend
+#   mpi-rank-dies under mpirun --enable-recovery, a worker rank killed with SIGKILL mid-run loses
+#                 only its job, which is re-run: the same archive and result as the local backend
 #   bad-input     foreign, missing and malformed inputs exit 2 and leave an existing archive untouched
 # BINARY is actuator_codesign or fowt (the fowt runs use a short horizon and a small population).
 set -euo pipefail
@@ -57,6 +59,29 @@ case $case_name in
       || fail "the mpirun archive was not written by the MPI backend with 2 solving ranks"
     same_result "$work/local.json" "$work/mpi.json"
     python3 "$here/compare_archives.py" "$work/local.sqlite" "$work/mpi.sqlite" || fail "archives differ"
+    ;;
+  mpi-rank-dies)
+    "${run[@]}" --max-evaluations $budget --workers 2 --db "$work/local.sqlite" --json > "$work/local.json"
+    "$mpiexec" -n 3 --oversubscribe --allow-run-as-root --enable-recovery "${run[@]}" --max-evaluations $budget \
+      --rank-timeout 1 --db "$work/dead.sqlite" --json > "$work/dead.json" 2> "$work/dead.err" &
+    launcher=$!
+    designs() {  # read-only: opening a missing archive must not create it before the run does
+      [[ -f "$work/dead.sqlite" ]] || { echo 0; return; }
+      python3 -c 'import sqlite3,sys
+try: print(sqlite3.connect("file:" + sys.argv[1] + "?mode=ro", uri=True, timeout=5).execute("select count(*) from design").fetchone()[0])
+except Exception: print(0)' "$work/dead.sqlite" 2>/dev/null || echo 0
+    }
+    for _ in $(seq 600); do [[ $(designs) -ge 10 ]] && break; sleep 0.1; done
+    victim=""
+    for p in $(pgrep -f "$work/dead.sqlite"); do
+      tr '\0' '\n' < /proc/$p/environ 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=2' && victim=$p
+    done
+    [[ -n "$victim" ]] || fail "no process of rank 2 to kill"
+    kill -9 "$victim"
+    wait "$launcher" || fail "mpirun exited $? after rank 2 was killed: $(tail -3 "$work/dead.err")"
+    grep -q 'rank 2 has not returned its job' "$work/dead.err" || fail "rank 0 did not notice the dead rank: $(cat "$work/dead.err")"
+    same_result "$work/local.json" "$work/dead.json"
+    python3 "$here/compare_archives.py" "$work/local.sqlite" "$work/dead.sqlite" || fail "archives differ"
     ;;
   bad-input)
     run+=(--max-evaluations 4)

@@ -225,6 +225,9 @@ const fowt::cli::Registration codesign{{
       sub.add_option("--resume", a->launch.resume, "archive of a stopped run to continue");
       sub.add_option("--workers", a->launch.workers, "local worker processes (default: the machine's cores)");
       sub.add_option("--backend", a->launch.backend, "auto (default: mpi under mpirun) | local | mpi");
+      sub.add_option("--rank-timeout", a->launch.rank_timeout_s,
+                     "MPI: seconds (and 10x the longest job) after which a silent worker rank is presumed "
+                     "dead and its job re-run; needs mpirun --enable-recovery (default 60)");
       sub.add_option("--design-out", a->design_out, "final design file (default: ARCHIVE.design.json)");
       sub.add_option("--method", a->method, "radau (default) | hermite-simpson | trapezoidal");
       sub.add_option("--intervals", a->intervals, "mesh intervals over the horizon");

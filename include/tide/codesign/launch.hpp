@@ -7,6 +7,7 @@
 /// with TIDE_HAVE_MPI). The same seed gives the same run on every backend.
 #pragma once
 
+#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -28,6 +29,9 @@ struct LaunchOptions {
   int workers = 0;               ///< local worker processes; 0 = the machine's cores
   std::string db;                ///< a new archive (must not exist)
   std::string resume;            ///< an existing archive to continue (instead of db)
+  /// MPI: a worker rank whose job has been out this long (and 10 times the longest job seen)
+  /// is presumed dead and its job re-run elsewhere (needs mpirun --enable-recovery) [s]
+  double rank_timeout_s = 60.0;
 };
 
 /// True when tide was built with the MPI backend.
@@ -64,6 +68,8 @@ inline void check_launch(const LaunchOptions& l) {
              "co-design: give either a new archive (--db FILE) or one to continue (--resume FILE)"
                  << (l.db.empty() ? "" : ", not both"));
   TIDE_CHECK(l.workers >= 0, tide::OptionError, "--workers " << l.workers << "; expected >= 0 (0 = all cores)");
+  TIDE_CHECK(std::isfinite(l.rank_timeout_s) && l.rank_timeout_s >= 0.1 && l.rank_timeout_s <= 1e6, tide::OptionError,
+             "--rank-timeout " << l.rank_timeout_s << "; expected 0.1 to 1e6 s");
   (void)resolve_backend(l);
 }
 
@@ -101,7 +107,7 @@ std::optional<NestedResult> launch(const S& study, NestedOptions options, const 
   }
   std::optional<NestedResult> result;
   {
-    MpiBackend ranks(scenario_handler(study));
+    MpiBackend ranks(scenario_handler(study), MPI_COMM_WORLD, MpiFaultOptions{l.rank_timeout_s, 10.0});
     try {
       Archive archive(path, mode);
       result = NestedRun<S>(study, std::move(options), ranks, archive).run();

@@ -14,12 +14,20 @@
 /// 1 ms), so an idle coordinator or worker does not spin a core, which matters
 /// when mpirun places rank 0 on a core that a worker also uses.
 ///
-/// What happens when a rank dies: nothing here survives it. OpenMPI 4.1 has no
-/// user-level fault tolerance (ULFM), so when any rank crashes or is killed,
-/// mpirun terminates the whole job, rank 0 included. The co-design archive
-/// stores each job the moment its result reaches rank 0, so a rerun with
-/// `--resume` continues from the archive and loses only the jobs that were in
-/// flight. A worker whose handler throws is not a dead rank: that job is
+/// What happens when a worker rank dies. OpenMPI 4.1 has no user-level fault
+/// tolerance (ULFM) and no notice of a dead peer; by default mpirun then ends
+/// the whole job. Under `mpirun --enable-recovery` the other ranks carry on,
+/// and rank 0 finds the dead one by its silence: a job that has not come back
+/// within the rank timeout (MpiFaultOptions: the longer of a floor, 60 s by
+/// default, and 10 times the longest job seen) is handed to another worker,
+/// and the silent rank gets no new job. If it answers later it was only slow:
+/// its result is used if the job is still open (the first result of a job
+/// wins; a job's result does not depend on the rank that ran it), dropped
+/// otherwise, and the rank is given work again. When every worker is silent,
+/// run() throws a tide::Error that says so. Without --enable-recovery, or if
+/// rank 0 dies, the job ends; the co-design archive stores each job the moment
+/// its result reaches rank 0, so `--resume` continues and loses only the jobs
+/// in flight. A worker whose handler throws is not a dead rank: that job is
 /// reported lost and the worker carries on.
 ///
 /// The communicator must carry no other traffic between rank 0 and the workers
@@ -27,7 +35,9 @@
 /// communicator of its own (MPI_Comm_dup on every rank) to share MPI with other
 /// code. With the default error handler (MPI_ERRORS_ARE_FATAL) MPI aborts the
 /// job itself on a failed call; every return code is still checked, so that a
-/// communicator set to MPI_ERRORS_RETURN gives a tide::Error.
+/// communicator set to MPI_ERRORS_RETURN gives a tide::Error. MpiBackend sets
+/// MPI_ERRORS_RETURN on its communicator, so that the stop message to a dead
+/// rank is not fatal.
 #pragma once
 
 // The deprecated MPI C++ bindings would need libmpi_cxx at link time; tide
@@ -45,7 +55,9 @@
 #include <climits>
 #include <cstddef>
 #include <cstdlib>
+#include <deque>
 #include <exception>
+#include <iostream>
 #include <string>
 #include <thread>
 #include <utility>
@@ -94,17 +106,26 @@ inline void mpi_require_initialised(const char* who) {
 }
 
 /// Waits for a message from `source` (or MPI_ANY_SOURCE) with any tag, polling
-/// with a growing sleep of at most 1 ms rather than spinning in MPI_Probe.
-inline MPI_Status mpi_wait_message(int source, MPI_Comm comm) {
-  MPI_Status status;
+/// with a growing sleep of at most 1 ms rather than spinning in MPI_Probe;
+/// false if none came before `deadline`.
+inline bool mpi_wait_message_until(int source, MPI_Comm comm, std::chrono::steady_clock::time_point deadline,
+                                   MPI_Status& status) {
   auto pause = std::chrono::microseconds(20);
   for (;;) {
     int flag = 0;
     mpi_check(MPI_Iprobe(source, MPI_ANY_TAG, comm, &flag, &status), "MPI_Iprobe");
-    if (flag) return status;
+    if (flag) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, std::chrono::microseconds(1000));
   }
+}
+
+/// Waits for a message from `source` (or MPI_ANY_SOURCE) with any tag.
+inline MPI_Status mpi_wait_message(int source, MPI_Comm comm) {
+  MPI_Status status;
+  (void)mpi_wait_message_until(source, comm, std::chrono::steady_clock::time_point::max(), status);
+  return status;
 }
 
 /// Receives the message that `status` (from a probe) announced, whole.
@@ -174,6 +195,12 @@ class MpiSession {
   int size_ = 1;
 };
 
+/// When rank 0 presumes a silent worker rank dead (see the file comment).
+struct MpiFaultOptions {
+  double min_timeout_s = 60.0;  ///< the floor of the rank timeout [s] (> 0)
+  double timeout_factor = 10.0; ///< times the longest job seen so far (>= 1)
+};
+
 /// The MPI backend, on rank 0 of `comm`: ranks 1..size-1 are the workers, each
 /// running serve() until stop_workers() (called by the destructor). With a
 /// single rank there are no workers and rank 0 runs the jobs itself with the
@@ -185,8 +212,11 @@ class MpiBackend final : public Backend {
   /// @param comm the communicator of rank 0 and the workers (not duplicated)
   /// @throws tide::Error if MPI is not initialised or this is not rank 0;
   ///         tide::OptionError for a single rank without a handler
-  explicit MpiBackend(JobHandler handler, MPI_Comm comm = MPI_COMM_WORLD)
-      : handler_(std::move(handler)), comm_(comm) {
+  explicit MpiBackend(JobHandler handler, MPI_Comm comm = MPI_COMM_WORLD, MpiFaultOptions fault = {})
+      : handler_(std::move(handler)), comm_(comm), fault_(fault) {
+    TIDE_CHECK(fault_.min_timeout_s > 0.0 && fault_.timeout_factor >= 1.0, tide::OptionError,
+               "MPI backend: rank timeout floor " << fault_.min_timeout_s << " s and factor " << fault_.timeout_factor
+                                                  << "; expected a floor > 0 and a factor >= 1");
     detail::mpi_require_initialised("MPI backend");
     int rank = 0;
     detail::mpi_check(MPI_Comm_rank(comm_, &rank), "MPI_Comm_rank");
@@ -196,6 +226,8 @@ class MpiBackend final : public Backend {
     TIDE_CHECK(size_ > 1 || handler_, tide::OptionError,
                "MPI backend: a single rank and no handler; pass the job handler so that rank 0 can run the jobs "
                "itself, or launch with mpirun -n 2 or more");
+    detail::mpi_check(MPI_Comm_set_errhandler(comm_, MPI_ERRORS_RETURN), "MPI_Comm_set_errhandler");
+    slots_.resize(static_cast<std::size_t>(size_));
   }
   MpiBackend(const MpiBackend&) = delete;
   MpiBackend& operator=(const MpiBackend&) = delete;
@@ -240,37 +272,88 @@ class MpiBackend final : public Backend {
     for (std::size_t j = 0; j < requests.size(); ++j)
       (void)detail::mpi_count(requests[j].size(), ("request " + std::to_string(j)).c_str());
 
-    constexpr std::size_t idle = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> job_of(static_cast<std::size_t>(size_), idle);  // by worker rank
-    std::size_t next = 0;
-    int busy = 0;
+    using clock = std::chrono::steady_clock;
+    ++run_;
+    std::deque<std::size_t> queue;  // jobs to hand out; a re-run job goes first
+    for (std::size_t j = 0; j < requests.size(); ++j) queue.push_back(j);
+    std::vector<char> finished(requests.size(), 0);
+    std::size_t open = requests.size();
     std::exception_ptr error;  // from done(): stop handing out, drain, rethrow
-    auto hand_out = [&](int worker) {
-      detail::mpi_send(requests[next], worker, detail::mpi_tag_job, comm_, "request");
-      job_of[static_cast<std::size_t>(worker)] = next++;
-      ++busy;
+    const auto live_busy = [&] {
+      return std::any_of(slots_.begin() + 1, slots_.end(), [&](const Slot& s) { return s.run == run_ && !s.silent; });
     };
-    for (int w = 1; w < size_ && next < requests.size(); ++w) hand_out(w);
-    while (busy > 0) {
-      const MPI_Status status = detail::mpi_wait_message(MPI_ANY_SOURCE, comm_);
+    const auto hand_out = [&](int worker) {
+      while (!queue.empty() && finished[queue.front()]) queue.pop_front();
+      if (queue.empty() || error) return;
+      const std::size_t j = queue.front();
+      queue.pop_front();
+      // Non-blocking: a send to a rank that died while idle must not block rank 0. The slot owns
+      // the bytes until the send completes (the rank's answer proves it has).
+      Slot& s = slots_[static_cast<std::size_t>(worker)];
+      s = Slot{run_, j, clock::now(), false, requests[j], MPI_REQUEST_NULL};
+      detail::mpi_check(MPI_Isend(s.outbox.data(), detail::mpi_count(s.outbox.size(), "request"), MPI_BYTE, worker,
+                                  detail::mpi_tag_job, comm_, &s.send),
+                        "MPI_Isend");
+    };
+    const auto hand_out_to_idle = [&] {
+      for (int w = 1; w < size_; ++w)
+        if (slots_[static_cast<std::size_t>(w)].run < 0 && !slots_[static_cast<std::size_t>(w)].silent) hand_out(w);
+    };
+    hand_out_to_idle();
+    while (error ? live_busy() : open > 0) {
+      // The earliest moment a busy, answering worker would be presumed dead.
+      const auto timeout = std::chrono::duration_cast<clock::duration>(
+          std::chrono::duration<double>(std::max(fault_.min_timeout_s, fault_.timeout_factor * longest_job_s_)));
+      auto deadline = clock::time_point::max();
+      for (int w = 1; w < size_; ++w) {
+        const Slot& s = slots_[static_cast<std::size_t>(w)];
+        if (s.run >= 0 && !s.silent) deadline = std::min(deadline, s.since + timeout);
+      }
+      MPI_Status status;
+      if (!detail::mpi_wait_message_until(MPI_ANY_SOURCE, comm_, deadline, status)) {
+        for (int w = 1; w < size_; ++w) {  // presume the late ones dead; re-run their jobs
+          Slot& s = slots_[static_cast<std::size_t>(w)];
+          if (s.run < 0 || s.silent || clock::now() < s.since + timeout) continue;
+          s.silent = true;
+          if (s.run == run_ && !finished[s.job]) queue.push_front(s.job);
+          silent_events_.push_back({w, std::chrono::duration<double>(clock::now() - s.since).count()});
+          std::cerr << "MPI backend: rank " << w << " has not returned its job for "
+                    << static_cast<long>(silent_events_.back().seconds)
+                    << " s; presumed dead, its job goes to another rank\n";
+        }
+        hand_out_to_idle();
+        TIDE_CHECK(error || live_busy(), tide::Error,
+                   "MPI backend: every worker rank has stopped answering (none returned its job within "
+                       << std::chrono::duration<double>(timeout).count()
+                       << " s); the ranks died or hang. Results received so far are kept");
+        continue;
+      }
       const int worker = status.MPI_SOURCE, tag = status.MPI_TAG;
-      TIDE_CHECK(worker > 0 && worker < size_ && job_of[static_cast<std::size_t>(worker)] != idle, tide::Error,
+      TIDE_CHECK(worker > 0 && worker < size_ && slots_[static_cast<std::size_t>(worker)].run >= 0, tide::Error,
                  "MPI backend: a message (tag " << tag << ") from rank " << worker << ", which runs no job");
       TIDE_CHECK(tag == detail::mpi_tag_result || tag == detail::mpi_tag_failed, tide::Error,
                  "MPI backend: a message with tag " << tag << " from rank " << worker << "; expected "
                                                     << detail::mpi_tag_result << " (result) or "
                                                     << detail::mpi_tag_failed << " (failed job)");
       std::string bytes = detail::mpi_receive(status, comm_);
-      const std::size_t j = job_of[static_cast<std::size_t>(worker)];
-      job_of[static_cast<std::size_t>(worker)] = idle;
-      --busy;
-      if (!error && next < requests.size()) hand_out(worker);  // before done(): keep the worker busy
+      Slot& slot = slots_[static_cast<std::size_t>(worker)];
+      detail::mpi_check(MPI_Wait(&slot.send, MPI_STATUS_IGNORE), "MPI_Wait");  // it has the request
+      const Slot was{slot.run, slot.job, slot.since, slot.silent, {}, MPI_REQUEST_NULL};
+      slot = Slot{};  // idle, and answering again if it was silent
+      if (was.run != run_ || finished[was.job]) {  // a late answer to a job already done
+        hand_out(worker);
+        continue;
+      }
+      longest_job_s_ = std::max(longest_job_s_, std::chrono::duration<double>(clock::now() - was.since).count());
+      finished[was.job] = 1;
+      --open;
+      hand_out(worker);  // before done(): keep the worker busy
       if (tag == detail::mpi_tag_failed) {
-        lost.push_back(j);
-        failures_.emplace_back(j, std::move(bytes));
+        lost.push_back(was.job);
+        failures_.emplace_back(was.job, std::move(bytes));
       } else if (done && !error) {
         try {
-          done(j, std::move(bytes));
+          done(was.job, std::move(bytes));
         } catch (...) {
           error = std::current_exception();
         }
@@ -280,6 +363,13 @@ class MpiBackend final : public Backend {
     std::sort(lost.begin(), lost.end());
     return lost;
   }
+
+  /// The workers presumed dead so far (rank, seconds its job had been out), in order.
+  struct SilentRank {
+    int rank;
+    double seconds;
+  };
+  const std::vector<SilentRank>& silent_ranks() const { return silent_events_; }
 
   /// Worker ranks (size - 1), or 1 when rank 0 runs the jobs itself.
   int workers() const override { return std::max(1, size_ - 1); }
@@ -297,13 +387,39 @@ class MpiBackend final : public Backend {
     int finalised = 0;
     detail::mpi_check(MPI_Finalized(&finalised), "MPI_Finalized");
     if (finalised) return;
-    for (int w = 1; w < size_; ++w)
-      detail::mpi_check(MPI_Send(nullptr, 0, MPI_BYTE, w, detail::mpi_tag_stop, comm_), "MPI_Send (stop)");
+    // Non-blocking, and not waited for: a rank that died unnoticed (idle since its last job)
+    // would block a plain send forever. A silent rank's pending request keeps its bytes
+    // (released on purpose: the rank may still read them).
+    for (int w = 1; w < size_; ++w) {
+      Slot& s = slots_[static_cast<std::size_t>(w)];
+      if (s.send != MPI_REQUEST_NULL) {
+        MPI_Request_free(&s.send);
+        new std::string(std::move(s.outbox));  // NOLINT: outlives the request on purpose
+      }
+      if (s.silent) continue;  // dead, or busy with a job nobody waits for
+      MPI_Request stop = MPI_REQUEST_NULL;
+      detail::mpi_check(MPI_Isend(nullptr, 0, MPI_BYTE, w, detail::mpi_tag_stop, comm_, &stop), "MPI_Isend (stop)");
+      detail::mpi_check(MPI_Request_free(&stop), "MPI_Request_free");
+    }
   }
 
  private:
+  // What a worker rank holds: a job of run `run` (-1: idle) handed out at `since`.
+  struct Slot {
+    long run = -1;
+    std::size_t job = 0;
+    std::chrono::steady_clock::time_point since{};
+    bool silent = false;  ///< presumed dead: no answer within the rank timeout
+    std::string outbox;   ///< the request's bytes while its send may be pending
+    MPI_Request send = MPI_REQUEST_NULL;
+  };
   JobHandler handler_;
   MPI_Comm comm_;
+  MpiFaultOptions fault_;
+  std::vector<Slot> slots_;
+  long run_ = 0;
+  double longest_job_s_ = 0.0;
+  std::vector<SilentRank> silent_events_;
   int size_ = 1;
   bool stopped_ = false;
   std::vector<std::pair<std::size_t, std::string>> failures_;
