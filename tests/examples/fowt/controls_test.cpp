@@ -14,25 +14,14 @@
 #include <sstream>
 #include <string>
 
+#include "support/errors.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-template <class E, class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "no exception";
-  return {};
-}
-
-bool contains(const std::string& s, const std::string& needle) { return s.find(needle) != std::string::npos; }
+using tide::test::contains;
+using tide::test::error_of;
 
 constexpr std::size_t kShortMessage = 400;
 /// Interpolating a cubic through 4 nodes reproduces it up to a few roundings of its values.

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "support/errors.hpp"
 #include "support/matchers.hpp"
 
 namespace {
@@ -65,20 +66,8 @@ const fowt::ConstraintValue* row(const std::vector<fowt::ConstraintValue>& rows,
   return nullptr;
 }
 
-template <class E, class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no exception of the expected type";
-  return {};
-}
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using tide::test::contains;
+using tide::test::error_of;
 
 TEST(DesignSpace, VariableSetNames) {
   EXPECT_EQ(fowt::design_variables_from_string("tower"), DesignVariables::Tower);

@@ -14,26 +14,14 @@
 #include <vector>
 
 #include "fowt/design.hpp"
+#include "support/errors.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-template <class E, class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "no exception";
-  return {};
-}
-
-bool contains(const std::string& s, const std::string& needle) { return s.find(needle) != std::string::npos; }
+using tide::test::contains;
+using tide::test::error_of;
 
 /// The longest message a hostile file may produce (a file name of 80 characters, a quote of 80).
 constexpr std::size_t kShortMessage = 400;
