@@ -11,6 +11,7 @@ option(TIDE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(TIDE_BUILD_EXAMPLES "Build the examples (classic problems, FOWT)" ${PROJECT_IS_TOP_LEVEL})
 option(TIDE_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" OFF)
 option(TIDE_WITH_IPOPT "Provide the tide::ipopt target (needs Ipopt through pkg-config)" ON)
+option(TIDE_WERROR "Warnings are errors in the project's own targets (the dev and ci presets)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
