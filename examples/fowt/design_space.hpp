@@ -17,7 +17,7 @@
 /// {"variables": "tower" | "tower-blade", "tip_wall": "d_to_t" | "thickness",
 ///  "bounds": {"t_base": [0.004, 0.08], ...}, "initial": {"t_base": 0.027, ...},
 ///  "constraints": {"d_to_t": {"min": 120, "max": 500} | null, "taper": true | false,
-///                  "tip_clearance_m": 22 | null,
+///                  "tip_clearance_m": 22 | null, "tower_mass_max_t": 350 | null,
 ///                  "buckling": {"class": "A" | "B" | "C", "gamma_f": 1.35, "gamma_m1": 1.1,
 ///                               "yield_pa": 345e6} | null}}
 /// @endcode
@@ -148,6 +148,8 @@ struct TowerConstraints {
   std::optional<DiameterToThickness> d_to_t = DiameterToThickness{};
   bool taper = true;                             ///< t_tip <= t_base
   std::optional<double> tip_clearance_m = 22.0;  ///< l + 12.4 - 63 >= this [m]
+  /// Tower mass cap [kg]: none by default; the epsilon-constraint of an AEP-mass Pareto front
+  std::optional<double> tower_mass_max_kg;
   std::optional<ShellBuckling> buckling = ShellBuckling{};
 };
 
@@ -281,6 +283,10 @@ struct DesignSpace {
           " (length " + fmt(t.length) + " m, hub " + fmt(hub) + " m above SWL, rotor radius " +
               fmt(rotor_nacelle.rotor_radius) + " m)");
     }
+    if (const auto& m = constraints.tower_mass_max_kg) {
+      const double mass = tower_mass_properties(tower_geometry(t)).mass;
+      add("tower_mass", mass / 1e3, *m / 1e3, true, "tower mass", " t", "");
+    }
     if (const auto& b = constraints.buckling) {
       const BucklingStation w = worst_buckling_station(t, stress_limit_pa, *b);
       add("buckling", w.utilisation, 1.0, true,
@@ -327,6 +333,7 @@ struct DesignSpace {
     c["d_to_t"] = k.d_to_t ? json{{"min", k.d_to_t->min}, {"max", k.d_to_t->max}} : json();
     c["taper"] = k.taper;
     c["tip_clearance_m"] = k.tip_clearance_m ? json(*k.tip_clearance_m) : json();
+    c["tower_mass_max_t"] = k.tower_mass_max_kg ? json(*k.tower_mass_max_kg / 1e3) : json();
     c["buckling"] = k.buckling ? json{{"class", class_name(k.buckling->fabrication_class)},
                                       {"gamma_f", k.buckling->gamma_f},
                                       {"gamma_m1", k.buckling->gamma_m1},
@@ -383,7 +390,7 @@ struct DesignSpace {
       }
     }
     if (const auto* c = Reader::member(j, "constraints")) {
-      in.object(*c, "constraints", {"d_to_t", "taper", "tip_clearance_m", "buckling"});
+      in.object(*c, "constraints", {"d_to_t", "taper", "tip_clearance_m", "tower_mass_max_t", "buckling"});
       auto& k = s.constraints;
       if (const auto* d = Reader::member(*c, "d_to_t")) {
         if (d->is_null()) {
@@ -404,6 +411,10 @@ struct DesignSpace {
       if (const auto* x = Reader::member(*c, "tip_clearance_m")) {
         k.tip_clearance_m.reset();
         if (!x->is_null()) k.tip_clearance_m = in.number(*x, "constraints.tip_clearance_m", 0, 200);
+      }
+      if (const auto* x = Reader::member(*c, "tower_mass_max_t")) {
+        k.tower_mass_max_kg.reset();
+        if (!x->is_null()) k.tower_mass_max_kg = 1e3 * in.number(*x, "constraints.tower_mass_max_t", 10, 1e4);
       }
       if (const auto* b = Reader::member(*c, "buckling"); b && b->is_null()) {
         k.buckling.reset();

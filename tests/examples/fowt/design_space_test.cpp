@@ -414,6 +414,31 @@ class DesignSpaceFile : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
+TEST_F(DesignSpaceFile, TowerMassCapIsTheEpsilonConstraint) {
+  // No cap by default; with one, a row "tower_mass" in tonnes. The OC3 tower: 249,718 kg
+  // (Jonkman 2010, NREL/TP-500-47535, Table 2-1 via the spec a.3), to 0.1 %.
+  EXPECT_FALSE(DesignSpace::defaults().constraints.tower_mass_max_kg.has_value());
+  const auto capped = [&](double t) {
+    return DesignSpace::load(write("cap.json", R"({"constraints": {"tower_mass_max_t": )" +
+                                                   std::to_string(t) + "}}"));
+  };
+  const DesignSpace loose = capped(260.0);
+  const auto rows = loose.evaluate(plant(kBaseline), kStress45);
+  const auto* m = row(rows, "tower_mass");
+  ASSERT_NE(m, nullptr);
+  EXPECT_TRUE(is_near(m->value, 249.718, 1e-3, 0.0)) << m->detail;
+  EXPECT_TRUE(m->satisfied);
+  EXPECT_EQ(loose.to_json()["constraints"]["tower_mass_max_t"], 260.0);
+  // A heavier tower (the paper's optimum, about 350 t) violates the cap.
+  const auto v = loose.violation(plant(kPaperTower), kStress45);
+  ASSERT_TRUE(v.has_value());
+  EXPECT_TRUE(contains(*v, "tower mass") && contains(*v, "> 260 t")) << *v;
+  // The baseline is the start of the search: a cap below it makes the start infeasible.
+  const std::string e = error_of<tide::BoundsError>([&] { (void)capped(249.0); });
+  EXPECT_TRUE(contains(e, "initial") && contains(e, "tower mass")) << e;
+  EXPECT_TRUE(contains(error_of<tide::BoundsError>([&] { (void)capped(5.0); }), "tower_mass_max_t"));
+}
+
 TEST_F(DesignSpaceFile, ValidFileWithOverrides) {
   const auto path = write("ok.json", R"({
     "variables": "tower-blade",
