@@ -3,6 +3,7 @@
 /// or tower and blade, with the 23-bin AEP inside, archived in SQLite,
 /// resumable, on local processes or MPI ranks) and `fowt codesign-report`
 /// (a run's table from its archive). docs/codesign.md.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -11,7 +12,10 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <tide/codesign.hpp>
 
@@ -54,7 +58,8 @@ void check_range(const char* option, double v, double lo, double hi) {
              option << " " << v << "; expected a number from " << lo << " to " << hi);
 }
 
-int run_codesign(const GlobalOptions& g, const CodesignArgs& a, std::ostream& out) {
+/// Every option checked before any work.
+void check_codesign_args(const GlobalOptions& g, const CodesignArgs& a) {
   check_range("--stress-limit", a.stress_limit_mpa, 1.0, 1000.0);
   check_range("--sigma0", a.sigma0, 1e-6, 1.0);
   check_range("--tol-fun", a.tol_fun, 0.0, 1e3);
@@ -68,9 +73,10 @@ int run_codesign(const GlobalOptions& g, const CodesignArgs& a, std::ostream& ou
              "--intervals " << a.intervals << " --nodes " << a.nodes << "; expected 1 to 2000 intervals, 1 to 20 nodes");
   TIDE_CHECK(g.design_file.empty(), tide::OptionError,
              "codesign: --design is not used here; the initial point is the design space's (--design-space FILE)");
-  tide::codesign::check_launch(a.launch);
-  fowt::cli::check_solver_setup();  // a bad ipopt.opt is an error now, not 23 failed bins per design
+}
 
+/// The study's settings: stress limit, horizon, mesh and design space (default or the file).
+fowt::CodesignSettings settings_of(const CodesignArgs& a) {
   fowt::CodesignSettings s;
   s.oloc.stress_limit = a.stress_limit_mpa * 1e6;
   s.oloc.horizon = a.horizon;
@@ -84,10 +90,25 @@ int run_codesign(const GlobalOptions& g, const CodesignArgs& a, std::ostream& ou
                "design space '" << a.design_space << "' is for --variables " << fowt::to_string(s.space.variables)
                                 << ", not " << a.variables);
   }
-  const fowt::FowtCodesign study(s);
+  return s;
+}
 
+struct CodesignOutcome {
+  tide::codesign::NestedResult r;
+  fowt::PlantDesign best;
+  double tower_mass_kg = 0, platform_mass_kg = 0;
+  std::string archive, design_file;
+};
+
+/// One co-design run (new or resumed, as `launch` says); nullopt on an MPI worker rank.
+std::optional<CodesignOutcome> codesign_once(const CodesignArgs& a, const fowt::CodesignSettings& s,
+                                             const tide::codesign::LaunchOptions& launch,
+                                             const std::string& design_out_option) {
+  tide::codesign::check_launch(launch);
+  fowt::cli::check_solver_setup();  // a bad ipopt.opt is an error now, not 23 failed bins per design
+  const fowt::FowtCodesign study(s);
   tide::codesign::NestedOptions o;
-  o.study = "fowt.codesign." + fowt::to_string(variables);
+  o.study = "fowt.codesign." + fowt::to_string(s.space.variables);
   o.fingerprint = study.fingerprint();
   o.variables = s.space.names();
   o.maximize = true;
@@ -99,61 +120,140 @@ int run_codesign(const GlobalOptions& g, const CodesignArgs& a, std::ostream& ou
   o.optimizer.seed = a.seed;
   o.optimizer.population = a.popsize;
   // A resumed run keeps the budget it was started with unless one is given (0 = keep).
-  o.optimizer.max_evaluations = a.launch.resume.empty() || a.budget_given ? a.max_evaluations : 0;
+  o.optimizer.max_evaluations = launch.resume.empty() || a.budget_given ? a.max_evaluations : 0;
   o.optimizer.tol_fun = a.tol_fun;
   o.optimizer.tol_x = a.tol_x;
   o.progress = a.quiet ? nullptr : &std::cerr;
   if (const char* k = std::getenv("TIDE_CODESIGN_KILL_AFTER_SOLVES")) o.kill_after_solves = std::atoll(k);
 
-  const std::string archive = a.launch.resume.empty() ? a.launch.db : a.launch.resume;
-  const std::string design_out = a.design_out.empty() ? archive + ".design.json" : a.design_out;
-  const auto r = tide::codesign::launch(study, o, a.launch);
-  if (!r) return 0;  // an MPI worker rank: rank 0 reports
+  CodesignOutcome c;
+  c.archive = launch.resume.empty() ? launch.db : launch.resume;
+  c.design_file = design_out_option.empty() ? c.archive + ".design.json" : design_out_option;
+  auto r = tide::codesign::launch(study, o, launch);
+  if (!r) return std::nullopt;  // an MPI worker rank: rank 0 reports
+  c.r = std::move(*r);
+  c.best = s.space.design_of(c.r.x);
+  fowt::save_design(c.best, c.design_file);  // atomically (design.hpp)
+  c.tower_mass_kg = fowt::tower_mass_properties(fowt::tower_geometry(c.best.tower)).mass;
+  c.platform_mass_kg = fowt::ballast_platform_mass(c.tower_mass_kg, s.ballast_total_mass);
+  return c;
+}
 
-  const fowt::PlantDesign best = s.space.design_of(r->x);
-  {  // the final design, atomically (a temporary file, then rename)
-    const std::string tmp = design_out + ".tmp";
-    fowt::save_design(best, tmp);
-    std::filesystem::rename(tmp, design_out);
-  }
-  const double mt = fowt::tower_mass_properties(fowt::tower_geometry(best.tower)).mass;
-  const double mp = fowt::ballast_platform_mass(mt, s.ballast_total_mass);
-  const double gain = 100.0 * (r->objective / r->initial_objective - 1.0);
-  nlohmann::json j{{"design", design_json(best)},
-                   {"x", std::vector<double>(r->x.data(), r->x.data() + r->x.size())},
-                   {"variables", s.space.names()},
-                   {"aep_gwh", r->objective},
-                   {"initial_aep_gwh", r->initial_objective},
-                   {"gain_percent", gain},
-                   {"tower_mass_kg", mt},
-                   {"platform_mass_kg", mp},
-                   {"evaluations", r->evaluations},
-                   {"generations", r->generations},
-                   {"termination", r->termination},
-                   {"wall_seconds", r->seconds},
-                   {"elapsed_seconds", r->elapsed},
-                   {"cache_hits", r->cache_hits},
-                   {"solves", r->solves},
-                   {"infeasible", r->infeasible},
-                   {"failed", r->failed},
-                   {"resumed", r->resumed},
-                   {"stress_limit_pa", s.oloc.stress_limit},
-                   {"archive", archive},
-                   {"design_file", design_out}};
+nlohmann::json outcome_json(const CodesignOutcome& c, const fowt::CodesignSettings& s) {
+  const auto& r = c.r;
+  return {{"design", design_json(c.best)},
+          {"x", std::vector<double>(r.x.data(), r.x.data() + r.x.size())},
+          {"variables", s.space.names()},
+          {"aep_gwh", r.objective},
+          {"initial_aep_gwh", r.initial_objective},
+          {"gain_percent", 100.0 * (r.objective / r.initial_objective - 1.0)},
+          {"tower_mass_kg", c.tower_mass_kg},
+          {"platform_mass_kg", c.platform_mass_kg},
+          {"evaluations", r.evaluations},
+          {"generations", r.generations},
+          {"termination", r.termination},
+          {"wall_seconds", r.seconds},
+          {"elapsed_seconds", r.elapsed},
+          {"cache_hits", r.cache_hits},
+          {"solves", r.solves},
+          {"infeasible", r.infeasible},
+          {"failed", r.failed},
+          {"resumed", r.resumed},
+          {"stress_limit_pa", s.oloc.stress_limit},
+          {"archive", c.archive},
+          {"design_file", c.design_file}};
+}
+
+int run_codesign(const GlobalOptions& g, const CodesignArgs& a, std::ostream& out) {
+  check_codesign_args(g, a);
+  const fowt::CodesignSettings s = settings_of(a);
+  const auto c = codesign_once(a, s, a.launch, a.design_out);
+  if (!c) return 0;
+  const auto& r = c->r;
+  const auto& best = c->best;
+  const double gain = 100.0 * (r.objective / r.initial_objective - 1.0);
   if (g.json) {
-    out << j.dump(2) << "\n";
+    out << outcome_json(*c, s).dump(2) << "\n";
   } else {
-    out << std::setprecision(6) << "Nested co-design (" << fowt::to_string(variables) << ", stress limit "
-        << a.stress_limit_mpa << " MPa)\n"
-        << "  AEP " << r->objective << " GWh (initial design " << r->initial_objective << " GWh, " << std::showpos
+    out << std::setprecision(6) << "Nested co-design (" << a.variables << ", stress limit " << a.stress_limit_mpa
+        << " MPa)\n"
+        << "  AEP " << r.objective << " GWh (initial design " << r.initial_objective << " GWh, " << std::showpos
         << gain << std::noshowpos << " %)\n"
         << "  tower t_base " << best.tower.t_base << " m, t_tip " << best.tower.t_tip << " m, d_tip "
-        << best.tower.d_tip << " m, length " << best.tower.length << " m; mass " << mt / 1e3 << " t, platform "
-        << mp / 1e3 << " t\n"
-        << "  " << r->evaluations << " evaluations, " << r->generations << " generations, " << r->infeasible
-        << " infeasible, " << r->failed << " failed, " << r->cache_hits << " from the archive, " << r->solves
-        << " solves, " << r->seconds << " s; " << r->termination << "\n"
-        << "  archive " << archive << ", design file " << design_out << "\n";
+        << best.tower.d_tip << " m, length " << best.tower.length << " m; mass " << c->tower_mass_kg / 1e3
+        << " t, platform " << c->platform_mass_kg / 1e3 << " t\n"
+        << "  " << r.evaluations << " evaluations, " << r.generations << " generations, " << r.infeasible
+        << " infeasible, " << r.failed << " failed, " << r.cache_hits << " from the archive, " << r.solves
+        << " solves, " << r.seconds << " s; " << r.termination << "\n"
+        << "  archive " << c->archive << ", design file " << c->design_file << "\n";
+  }
+  return 0;
+}
+
+struct ParetoArgs {
+  CodesignArgs codesign;
+  std::vector<double> masses_t;
+  std::string dir;
+};
+
+/// The epsilon-constraint front: one co-design run per tower-mass cap, each in its own archive
+/// (DIR/tower_mass_<cap>t.sqlite, resumed when it exists), then the points that no other
+/// dominates (more AEP and less mass).
+int run_pareto(const GlobalOptions& g, const ParetoArgs& p, std::ostream& out) {
+  const CodesignArgs& a = p.codesign;
+  check_codesign_args(g, a);
+  TIDE_CHECK(!p.masses_t.empty(), tide::OptionError, "pareto: --masses is empty; expected tower-mass caps in t");
+  for (const double m : p.masses_t)
+    check_range("--masses", m, 10.0, 1e4);
+  TIDE_CHECK(!p.dir.empty(), tide::OptionError, "pareto: --dir is required (the folder of the runs' archives)");
+  std::vector<fowt::CodesignSettings> settings;
+  for (const double m : p.masses_t) {  // every cap checked before any run
+    fowt::CodesignSettings s = settings_of(a);
+    s.space.constraints.tower_mass_max_kg = m * 1e3;
+    const auto why = s.space.violation(s.space.design_of(s.space.initial()), s.oloc.stress_limit);
+    TIDE_CHECK(!why, tide::OptionError,
+               "--masses " << m << ": the start of the search is infeasible under this cap (" << *why
+                           << "); expected caps above the initial tower's mass");
+    settings.push_back(std::move(s));
+  }
+  std::filesystem::create_directories(p.dir);
+  nlohmann::json points = nlohmann::json::array();
+  std::vector<std::pair<double, double>> mass_aep;  // of the points, for the front
+  for (std::size_t k = 0; k < p.masses_t.size(); ++k) {
+    std::ostringstream name;
+    name << "tower_mass_" << p.masses_t[k] << "t.sqlite";
+    const std::string path = (std::filesystem::path(p.dir) / name.str()).string();
+    tide::codesign::LaunchOptions launch = a.launch;
+    (std::filesystem::exists(path) ? launch.resume : launch.db) = path;
+    if (!a.quiet) std::cerr << "pareto: tower mass <= " << p.masses_t[k] << " t (" << path << ")\n";
+    const auto c = codesign_once(a, settings[k], launch, "");
+    if (!c) continue;  // an MPI worker rank
+    nlohmann::json j = outcome_json(*c, settings[k]);
+    j["tower_mass_max_kg"] = p.masses_t[k] * 1e3;
+    points.push_back(j);
+    mass_aep.emplace_back(c->tower_mass_kg, c->r.objective);
+  }
+  if (points.empty()) return 0;  // an MPI worker rank
+  nlohmann::json front = nlohmann::json::array();
+  for (std::size_t i = 0; i < mass_aep.size(); ++i) {
+    bool dominated = false;
+    for (std::size_t k = 0; k < mass_aep.size() && !dominated; ++k)
+      dominated = k != i && mass_aep[k].first <= mass_aep[i].first && mass_aep[k].second >= mass_aep[i].second &&
+                  (mass_aep[k].first < mass_aep[i].first || mass_aep[k].second > mass_aep[i].second);
+    if (!dominated) front.push_back(i);
+  }
+  if (g.json) {
+    out << nlohmann::json{{"points", points}, {"front", front}, {"dir", p.dir}}.dump(2) << "\n";
+  } else {
+    out << "AEP against tower mass (epsilon-constraint, stress limit " << a.stress_limit_mpa << " MPa)\n"
+        << "   cap [t]   tower [t]   AEP [GWh]  on the front\n";
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const bool on = std::find(front.begin(), front.end(), i) != front.end();
+      out << std::fixed << std::setprecision(1) << std::setw(10) << p.masses_t[i] << std::setw(12)
+          << mass_aep[i].first / 1e3 << std::setprecision(4) << std::setw(12) << mass_aep[i].second << "  "
+          << (on ? "yes" : "no") << "\n"
+          << std::defaultfloat;
+    }
   }
   return 0;
 }
@@ -204,43 +304,68 @@ int run_report(const GlobalOptions& g, const std::string& path, std::ostream& ou
   return 0;
 }
 
+/// The options of a search (every co-design option but the archive's and the design file's);
+/// returns --max-evaluations, whose count says whether it was given.
+const CLI::Option* add_search_options(CLI::App& sub, CodesignArgs& a) {
+  sub.add_option("--variables", a.variables, "tower (default) | tower-blade");
+  sub.add_option("--stress-limit", a.stress_limit_mpa, "tower stress limit of the OLOC [MPa] (default 45)");
+  sub.add_option("--seed", a.seed, "CMA-ES seed (default 1)");
+  sub.add_option("--popsize", a.popsize, "CMA-ES population (default 0: 4 + 3 ln n)");
+  sub.add_option("--sigma0", a.sigma0, "initial step, a fraction of each variable's range (default 0.2)");
+  const CLI::Option* budget = sub.add_option(
+      "--max-evaluations", a.max_evaluations,
+      "AEP evaluations at most (default 1000; with --resume: the run's own unless given, which may extend it)");
+  sub.add_option("--tol-fun", a.tol_fun, "CMA-ES TolFun on the AEP [GWh] (default 1e-3)");
+  sub.add_option("--tol-x", a.tol_x, "CMA-ES TolX, a fraction of each range (default 1e-4)");
+  sub.add_option("--design-space", a.design_space, "design space JSON (bounds, initial point, constraints)");
+  sub.add_option("--workers", a.launch.workers, "local worker processes (default: the machine's cores)");
+  sub.add_option("--backend", a.launch.backend, "auto (default: mpi under mpirun) | local | mpi");
+  sub.add_option("--rank-timeout", a.launch.rank_timeout_s,
+                 "MPI: seconds (and 10x the longest job) after which a silent worker rank is presumed "
+                 "dead and its job re-run; needs mpirun --enable-recovery (default 60)");
+  sub.add_option("--method", a.method, "radau (default) | hermite-simpson | trapezoidal");
+  sub.add_option("--intervals", a.intervals, "mesh intervals over the horizon");
+  sub.add_option("--nodes", a.nodes, "LGR nodes per interval (radau)");
+  sub.add_option("--horizon", a.horizon, "OLOC horizon [s] (default 100; shorter for smoke tests)");
+  sub.add_flag("--no-warm-start", a.no_warm_start, "solve every bin from the default guess");
+  sub.add_flag("--quiet", a.quiet, "no progress lines on stderr");
+  return budget;
+}
+
 const fowt::cli::Registration codesign{{
     "codesign",
     "the paper's nested co-design: CMA-ES over the tower (or tower and blade) with the 23-bin AEP "
     "inside; archived in SQLite (--db), resumable (--resume), local processes or mpirun",
     [](CLI::App& sub, const GlobalOptions& g) -> Runner {
       auto a = std::make_shared<CodesignArgs>();
-      sub.add_option("--variables", a->variables, "tower (default) | tower-blade");
-      sub.add_option("--stress-limit", a->stress_limit_mpa, "tower stress limit of the OLOC [MPa] (default 45)");
-      sub.add_option("--seed", a->seed, "CMA-ES seed (default 1)");
-      sub.add_option("--popsize", a->popsize, "CMA-ES population (default 0: 4 + 3 ln n)");
-      sub.add_option("--sigma0", a->sigma0, "initial step, a fraction of each variable's range (default 0.2)");
-      const CLI::Option* budget = sub.add_option(
-          "--max-evaluations", a->max_evaluations,
-          "AEP evaluations at most (default 1000; with --resume: the run's own unless given, which may extend it)");
-      sub.add_option("--tol-fun", a->tol_fun, "CMA-ES TolFun on the AEP [GWh] (default 1e-3)");
-      sub.add_option("--tol-x", a->tol_x, "CMA-ES TolX, a fraction of each range (default 1e-4)");
-      sub.add_option("--design-space", a->design_space, "design space JSON (bounds, initial point, constraints)");
+      const CLI::Option* budget = add_search_options(sub, *a);
       sub.add_option("--db", a->launch.db, "new archive (SQLite; must not exist)");
       sub.add_option("--resume", a->launch.resume, "archive of a stopped run to continue");
-      sub.add_option("--workers", a->launch.workers, "local worker processes (default: the machine's cores)");
-      sub.add_option("--backend", a->launch.backend, "auto (default: mpi under mpirun) | local | mpi");
-      sub.add_option("--rank-timeout", a->launch.rank_timeout_s,
-                     "MPI: seconds (and 10x the longest job) after which a silent worker rank is presumed "
-                     "dead and its job re-run; needs mpirun --enable-recovery (default 60)");
       sub.add_option("--design-out", a->design_out, "final design file (default: ARCHIVE.design.json)");
-      sub.add_option("--method", a->method, "radau (default) | hermite-simpson | trapezoidal");
-      sub.add_option("--intervals", a->intervals, "mesh intervals over the horizon");
-      sub.add_option("--nodes", a->nodes, "LGR nodes per interval (radau)");
-      sub.add_option("--horizon", a->horizon, "OLOC horizon [s] (default 100; shorter for smoke tests)");
-      sub.add_flag("--no-warm-start", a->no_warm_start, "solve every bin from the default guess");
-      sub.add_flag("--quiet", a->quiet, "no progress lines on stderr");
       return [a, &g, budget](std::ostream& out) {
         a->budget_given = budget->count() > 0;
         return run_codesign(g, *a, out);
       };
     },
     70}};
+
+const fowt::cli::Registration pareto{{
+    "pareto",
+    "AEP against tower mass by the epsilon-constraint: one co-design run per tower-mass cap "
+    "(--masses), each archived in --dir and resumed when it exists; the non-dominated points",
+    [](CLI::App& sub, const GlobalOptions& g) -> Runner {
+      auto p = std::make_shared<ParetoArgs>();
+      const CLI::Option* budget = add_search_options(sub, p->codesign);
+      sub.add_option("--masses", p->masses_t, "tower-mass caps [t], e.g. 275,300,325,350,375,400")
+          ->delimiter(',')
+          ->required();
+      sub.add_option("--dir", p->dir, "folder of the runs' archives (created if missing)")->required();
+      return [p, &g, budget](std::ostream& out) {
+        p->codesign.budget_given = budget->count() > 0;
+        return run_pareto(g, *p, out);
+      };
+    },
+    72}};
 
 const fowt::cli::Registration codesign_report{{
     "codesign-report",

@@ -135,6 +135,11 @@ TEST_F(FowtContract, EveryNumberIsCheckedAndTheMessageQuotesWhatWasTyped) {
       {"stress-study --designs d.json --limits 45,nan", {"--limits", "nan"}},
       {"stress-study --designs missing.json", {"missing.json", "not a regular file"}},
       {"stress-study --designs d.json --horizon 0", {"--horizon", "0"}},
+      {"pareto --dir runs", {"--masses", "required"}},
+      {"pareto --masses 300", {"--dir", "required"}},
+      {"pareto --masses 5 --dir runs", {"--masses", "5", "10 to 10000"}},
+      {"pareto --masses 300,nan --dir runs", {"--masses", "nan"}},
+      {"pareto --masses 200 --dir runs", {"--masses", "200", "infeasible", "tower mass"}},
   };
   for (const auto& c : cases) expect_bad_input(run(c.args), c.args, c.needles);
 }
