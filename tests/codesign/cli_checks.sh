@@ -62,8 +62,9 @@ case $case_name in
     ;;
   mpi-rank-dies)
     "${run[@]}" --max-evaluations $budget --workers 2 --db "$work/local.sqlite" --json > "$work/local.json"
-    "$mpiexec" -n 3 --oversubscribe --allow-run-as-root --enable-recovery "${run[@]}" --max-evaluations $budget \
-      --rank-timeout 1 --db "$work/dead.sqlite" --json > "$work/dead.json" 2> "$work/dead.err" &
+    # A hang must fail the test, not stall it: the run takes seconds.
+    timeout 300 "$mpiexec" -n 3 --oversubscribe --allow-run-as-root --enable-recovery "${run[@]}" \
+      --max-evaluations $budget --rank-timeout 3 --db "$work/dead.sqlite" --json > "$work/dead.json" 2> "$work/dead.err" &
     launcher=$!
     designs() {  # read-only: opening a missing archive must not create it before the run does
       [[ -f "$work/dead.sqlite" ]] || { echo 0; return; }

@@ -387,9 +387,11 @@ class MpiBackend final : public Backend {
     int finalised = 0;
     detail::mpi_check(MPI_Finalized(&finalised), "MPI_Finalized");
     if (finalised) return;
-    // Non-blocking, and not waited for: a rank that died unnoticed (idle since its last job)
-    // would block a plain send forever. A silent rank's pending request keeps its bytes
-    // (released on purpose: the rank may still read them).
+    // Non-blocking, and waited for only so long: a rank that died unnoticed (idle since its
+    // last job) would block a plain send forever, and a stop still in flight when MPI_Finalize
+    // starts may never reach a live rank, which then keeps Finalize waiting. A silent rank's
+    // pending request keeps its bytes (released on purpose: the rank may still read them).
+    std::vector<MPI_Request> stops;
     for (int w = 1; w < size_; ++w) {
       Slot& s = slots_[static_cast<std::size_t>(w)];
       if (s.send != MPI_REQUEST_NULL) {
@@ -397,10 +399,18 @@ class MpiBackend final : public Backend {
         new std::string(std::move(s.outbox));  // NOLINT: outlives the request on purpose
       }
       if (s.silent) continue;  // dead, or busy with a job nobody waits for
-      MPI_Request stop = MPI_REQUEST_NULL;
-      detail::mpi_check(MPI_Isend(nullptr, 0, MPI_BYTE, w, detail::mpi_tag_stop, comm_, &stop), "MPI_Isend (stop)");
-      detail::mpi_check(MPI_Request_free(&stop), "MPI_Request_free");
+      stops.push_back(MPI_REQUEST_NULL);
+      detail::mpi_check(MPI_Isend(nullptr, 0, MPI_BYTE, w, detail::mpi_tag_stop, comm_, &stops.back()),
+                        "MPI_Isend (stop)");
     }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    for (int all = 0; !all && std::chrono::steady_clock::now() < deadline;) {
+      detail::mpi_check(MPI_Testall(static_cast<int>(stops.size()), stops.data(), &all, MPI_STATUSES_IGNORE),
+                        "MPI_Testall (stop)");
+      if (!all) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    for (MPI_Request& r : stops)
+      if (r != MPI_REQUEST_NULL) MPI_Request_free(&r);  // a rank that died unnoticed
   }
 
  private:
