@@ -1,6 +1,8 @@
 // Tests of examples/fowt/decay.hpp: free-decay natural periods against spec g.7 (coupled
-// 3-DOF natural periods of this ROM: surge 124.0 s, heave 30.8 s, pitch 29.9 s), within 5 %
-// as the issue asks, and against the undamped uncoupled estimates.
+// 3-DOF natural periods of this ROM: surge 124.0 s, heave 30.8 s, pitch 29.9 s) within 5 %,
+// and against the undamped uncoupled estimates. The 5 % allows for what separates a measured
+// decay from the linear coupled period: damping, the amplitude dependence of the catenary
+// mooring, and reading the period from zero crossings of a finite record.
 #include "fowt/decay.hpp"
 
 #include <gtest/gtest.h>
@@ -16,7 +18,7 @@ using fowt::DecayDof;
 using fowt::FowtPlant;
 using tide::test::is_near;
 
-constexpr double kPeriodRelTol = 0.05;  // the issue's tolerance
+constexpr double kPeriodRelTol = 0.05;  // measured decay against the linear period (above)
 
 FowtPlant parked(fowt::MooringModelKind kind = fowt::MooringModelKind::Catenary) {
   fowt::PlantOptions o;
