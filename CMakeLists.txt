@@ -42,6 +42,22 @@ if(TIDE_WITH_IPOPT)
   set_target_properties(tide_ipopt PROPERTIES EXPORT_NAME ipopt)
 endif()
 
+# --- tide::suitesparse: sparse factorisations (linalg/, sensitivity/) ---------
+# SuiteSparse (Debian libsuitesparse-dev 5.x, no CMake config or pkg-config files: found by
+# cmake/FindSuiteSparse.cmake) through Eigen's UMFPACK, CHOLMOD and SPQR wrappers. Optional:
+# without it the headers in include/tide/linalg/ and include/tide/sensitivity/ are not usable.
+option(TIDE_WITH_SUITESPARSE "Provide the tide::suitesparse target (post-optimal sensitivities, constraint diagnostics) when SuiteSparse is found" ON)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+if(TIDE_WITH_SUITESPARSE)
+  find_package(SuiteSparse COMPONENTS UMFPACK CHOLMOD SPQR)
+endif()
+if(SuiteSparse_FOUND)
+  add_library(tide_suitesparse INTERFACE)
+  add_library(tide::suitesparse ALIAS tide_suitesparse)
+  target_link_libraries(tide_suitesparse INTERFACE tide SuiteSparse::UMFPACK SuiteSparse::CHOLMOD SuiteSparse::SPQR)
+  set_target_properties(tide_suitesparse PROPERTIES EXPORT_NAME suitesparse)
+endif()
+
 # --- tide::codesign: nested co-design studies (archive in SQLite) -------------
 # The co-design layer's archive needs SQLite (Debian libsqlite3-dev); its MPI
 # backend needs MPI (Debian libopenmpi-dev), optional: without it the
@@ -88,6 +104,9 @@ endif()
 if(TARGET tide_mpi)
   list(APPEND tide_export_targets tide_mpi)
 endif()
+if(TARGET tide_suitesparse)
+  list(APPEND tide_export_targets tide_suitesparse)
+endif()
 install(TARGETS ${tide_export_targets} EXPORT tideTargets)
 set(TIDE_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/tide)
 install(EXPORT tideTargets NAMESPACE tide:: DESTINATION ${TIDE_CMAKE_DIR})
@@ -97,7 +116,7 @@ configure_package_config_file(cmake/tideConfig.cmake.in ${PROJECT_BINARY_DIR}/ti
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/tideConfigVersion.cmake
   COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/tideConfig.cmake ${PROJECT_BINARY_DIR}/tideConfigVersion.cmake
-  DESTINATION ${TIDE_CMAKE_DIR})
+  cmake/FindSuiteSparse.cmake DESTINATION ${TIDE_CMAKE_DIR})
 
 # --- project parts -----------------------------------------------------------
 if(TIDE_BUILD_EXAMPLES)
