@@ -39,6 +39,10 @@ if(TIDE_WITH_IPOPT)
     tide_add_test_folder(codesign tide::ipopt tide::codesign)
   endif()
   tide_add_test_folder(examples/classic tide::ipopt)
+  if(TARGET tide::suitesparse)
+    tide_add_test_folder(linalg tide::suitesparse)
+    tide_add_test_folder(sensitivity tide::ipopt tide::suitesparse)
+  endif()
   if(TARGET fowt_lib)
     tide_add_test_folder(examples/fowt tide::ipopt fowt_lib)
   endif()
@@ -53,6 +57,10 @@ if(NOT TARGET tide::codesign)
 endif()
 if(NOT TARGET tide::mpi)
   list(FILTER tide_public_headers EXCLUDE REGEX "^tide/codesign/mpi")
+endif()
+# The linalg and sensitivity headers need SuiteSparse (tide::suitesparse).
+if(NOT TARGET tide::suitesparse)
+  list(FILTER tide_public_headers EXCLUDE REGEX "^tide/(linalg/|sensitivity)")
 endif()
 set(header_sources "")
 foreach(header ${tide_public_headers})
@@ -72,6 +80,9 @@ elseif(TIDE_WITH_IPOPT)
   target_link_libraries(tide_headers_alone PRIVATE tide::ipopt)
 else()
   target_link_libraries(tide_headers_alone PRIVATE tide::tide)
+endif()
+if(TARGET tide::suitesparse)
+  target_link_libraries(tide_headers_alone PRIVATE tide::suitesparse)
 endif()
 add_test(NAME headers.each_compiles_alone_and_links_twice COMMAND tide_headers_alone)
 
@@ -105,6 +116,16 @@ if(TARGET fowt)
                      -DCSV=${fowt_cli_out}/oloc_120.csv -DOUT=${fowt_cli_out}/figures
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/examples/fowt/run_plots.cmake)
     set_tests_properties(fowt.plots.draw_from_the_cli_output PROPERTIES FIXTURES_REQUIRED fowt_csv)
+    # Every table and figure of the paper's study in the reduced mode, with the consistency
+    # checks of scripts/check_reproduction.py. Not under the sanitizers: it runs the fowt
+    # commands whose code the other tests already run there, and would take a third of the
+    # sanitized suite's time.
+    if(NOT CMAKE_CXX_FLAGS_DEBUG MATCHES "sanitize" OR NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+      set(reproduce_out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_paper_quick)
+      add_test(NAME fowt.reproduce_paper.quick
+               COMMAND bash -c "rm -rf '${reproduce_out}' && '${PROJECT_SOURCE_DIR}/scripts/reproduce-paper.sh' '${reproduce_out}' --quick --fowt '$<TARGET_FILE:fowt>'")
+      set_tests_properties(fowt.reproduce_paper.quick PROPERTIES TIMEOUT 1800 FAIL_REGULAR_EXPRESSION "FAILED:")
+    endif()
   endif()
 endif()
 if(TARGET tide::mpi)
@@ -130,9 +151,12 @@ if(TARGET actuator_codesign)
       # OpenMPI leaks at exit: LeakSanitizer is off for the MPI runs only (ASan, UBSan stay on).
       set_tests_properties(codesign.cli.${program}.mpi PROPERTIES TIMEOUT 900 FAIL_REGULAR_EXPRESSION "FAILED:"
                            ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-      # cli_checks.sh mpi-rank-dies (a solving rank killed mid-run) is not registered: the run
-      # re-runs the dead rank's job and archives every result, but MPI_Finalize then hangs in
-      # some runs (docs/codesign.md), which would stall the suite.
+      # A solving rank killed with SIGKILL mid-run (mpirun --enable-recovery): its job is re-run
+      # and the archive ends as the local backend's.
+      add_test(NAME codesign.cli.${program}.mpi_rank_dies
+               COMMAND ${cli_checks} mpi-rank-dies $<TARGET_FILE:${program}> ${MPIEXEC_EXECUTABLE})
+      set_tests_properties(codesign.cli.${program}.mpi_rank_dies PROPERTIES TIMEOUT 900 FAIL_REGULAR_EXPRESSION "FAILED:"
+                           ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     endif()
   endforeach()
 endif()
