@@ -1,0 +1,129 @@
+// Sensitivity of the Bryson-Denham problem to its state limit l, a static parameter held fixed
+// in the path constraint x - l <= 0: a problem whose optimum is set by active inequality
+// constraints. For l <= 1/6, J* = 4 / (9 l), so dJ*/dl = -4 / (9 l^2) = -36 at l = 1/9, and
+// x* sits on the limit over [3l, 1 - 3l], where dx*/dl = 1. With all three transcriptions:
+// the envelope derivative (here minus the sum of the path multipliers) against the analytic
+// value (discretisation error) and central differences of re-solves, and the active set.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <span>
+#include <vector>
+
+#include "tide/sensitivity.hpp"
+#include "tide/tide.hpp"
+
+namespace {
+
+using tide::Index;
+using tide::Method;
+using tide::Mesh;
+using tide::Vec;
+using tide::VectorXd;
+
+struct LimitedBrysonDenham {
+  static constexpr int nx = 2, nu = 1, np = 1, nc = 1;
+  static constexpr bool fixed_horizon = true;
+  double l = 1.0 / 9.0;
+
+  template <class T>
+  void dynamics(const Vec<T, 2>& x, const Vec<T, 1>& u, const Vec<T, 1>&, const T&, Vec<T, 2>& xdot) const {
+    xdot(0) = x(1);
+    xdot(1) = u(0);
+  }
+  template <class T>
+  T running_cost(const Vec<T, 2>&, const Vec<T, 1>& u, const Vec<T, 1>&, const T&) const {
+    return 0.5 * u(0) * u(0);
+  }
+  template <class T>
+  void path(const Vec<T, 2>& x, const Vec<T, 1>&, const Vec<T, 1>& p, const T&, Vec<T, 1>& c) const {
+    c(0) = x(0) - p(0);
+  }
+  tide::ocp::Bounds<LimitedBrysonDenham> bounds() const {
+    tide::ocp::Bounds<LimitedBrysonDenham> b;
+    b.fix_initial_state(Vec<double, 2>(0, 1));
+    b.fix_final_state(Vec<double, 2>(0, -1));
+    b.fix_times(0, 1);
+    b.path_upper(0) = 0;
+    b.p_lower(0) = b.p_upper(0) = l;
+    return b;
+  }
+  tide::ocp::Guess guess() const {
+    return tide::ocp::Guess::linear(Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1), VectorXd::Zero(1), VectorXd::Zero(1),
+                                    0.0, 1.0, VectorXd::Constant(1, l));
+  }
+};
+
+using Program = tide::nlp::TranscribedNlp<LimitedBrysonDenham>;
+
+struct Solved {
+  Program program;
+  tide::nlp::Result result;
+  double objective() const { return result.objective * program.objective_scale(); }
+};
+
+Solved solve(double l, Method method, const Mesh& mesh) {
+  LimitedBrysonDenham p;
+  p.l = l;
+  Program program(p, method, mesh, p.guess());
+  tide::nlp::Result r = tide::ipopt::solve(program, tide::ipopt::Options().set("tol", 1e-11));
+  EXPECT_TRUE(tide::nlp::converged(r.status)) << tide::nlp::to_string(r.status) << " at l = " << l;
+  return {std::move(program), std::move(r)};
+}
+
+struct Case {
+  Method method;
+  Mesh mesh;
+  double analytic_tolerance;  // |dJ/dl + 36| (the optimum is not smooth: low order)
+};
+
+std::vector<Case> cases() {
+  return {{Method::Trapezoidal, Mesh::uniform(36), 3.0},
+          {Method::HermiteSimpson, Mesh::uniform(36), 0.5},
+          {Method::Radau, Mesh::uniform(18, 3), 0.5}};
+}
+
+TEST(BrysonDenhamSensitivity, StateLimitDerivativeFromTheActivePathConstraints) {
+  const double l = 1.0 / 9.0;
+  for (const Case& c : cases()) {
+    const std::string name = tide::transcription::to_string(c.method);
+    SCOPED_TRACE(name);
+    Solved s = solve(l, c.method, c.mesh);
+    const auto sens = tide::sensitivity::analyse(s.program, s.result);
+    ASSERT_TRUE(sens.ok()) << sens.message();
+    const double dj = sens.objective[0];
+    EXPECT_NEAR(dj, -4.0 / (9.0 * l * l), c.analytic_tolerance);
+    // The envelope derivative is -sum of the path multipliers (dc/dl = -1), in the problem's units.
+    double sum = 0;
+    for (int ci = 0; ci < s.program.collocation_count(); ++ci) {
+      const Index r = s.program.path_row(ci, 0);
+      sum += s.result.lambda[r] * s.program.objective_scale() / s.program.constraint_scale(r);
+    }
+    EXPECT_NEAR(dj, -sum, 1e-9 * std::abs(dj));
+    const double h = 1e-5;
+    const double fd = (solve(l + h, c.method, c.mesh).objective() - solve(l - h, c.method, c.mesh).objective()) / (2 * h);
+    EXPECT_NEAR(dj, fd, 1e-4 * std::abs(dj));
+    // Active path constraints: the arc's nodes; on it, the state moves with the limit.
+    const auto& active = sens.nlp.active_set;
+    EXPECT_GE(active.strong_constraints(), 2);
+    double arc_error = 0;
+    int on_arc = 0;
+    for (const auto& a : active.constraints) {
+      if (!a.strong) continue;
+      const tide::nlp::RowLabel label = tide::nlp::row_label(s.program, a.index);
+      EXPECT_EQ(label.kind, tide::nlp::RowLabel::Kind::path) << label.text;
+      EXPECT_EQ(a.side, tide::sensitivity::Side::upper) << label.text;
+      arc_error = std::max(arc_error, std::abs(sens.variables(s.program.layout().x(label.point), 0) - 1.0));
+      ++on_arc;
+    }
+    EXPECT_LT(arc_error, 1e-8);
+    std::cout << name << ": dJ/dl " << dj << " (analytic -36, error " << dj + 36 << "; central difference " << fd
+              << ", error " << dj - fd << "); " << active.strong_constraints() << " strongly and "
+              << active.weak_constraints() << " weakly active path constraints, max |dx/dl - 1| on the arc "
+              << arc_error << " (" << on_arc << " nodes); rcond " << sens.nlp.rcond << "\n";
+  }
+}
+
+}  // namespace
