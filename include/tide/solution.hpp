@@ -74,6 +74,11 @@ class Solution {
   const MatrixXd& controls() const { return controls_; }
   bool has_control(int point) const { return has_control_[static_cast<std::size_t>(point)]; }
   const VectorXd& parameters() const { return parameters_; }
+  /// Dynamics f(x, u, p, t) at the mesh points (points x nx; zero controls where a point has none).
+  const MatrixXd& derivatives() const { return derivatives_; }
+  /// The first point of mesh interval k (k = intervals(): the final point); interval k spans
+  /// the points first_point(k) .. first_point(k + 1).
+  int first_point(int k) const { return first_point_[static_cast<std::size_t>(k)]; }
 
   /// State at time t in [t0, tf].
   /// @throws BoundsError when t is outside the horizon.

@@ -15,6 +15,7 @@
 #include "tide/transcription/mesh.hpp"
 #include "tide/transcription/layout.hpp"
 #include "tide/transcription/transcription.hpp"
+#include "tide/transcription/refinement.hpp"
 #include "tide/sparse/pattern.hpp"
 #include "tide/sparse/scatter_map.hpp"
 #include "tide/nlp/nlp.hpp"
@@ -23,6 +24,8 @@
 #include "tide/nlp/derivative_check.hpp"
 #include "tide/sim/dormand_prince.hpp"
 #include "tide/solution.hpp"
+#include "tide/error_estimate.hpp"
+#include "tide/mesh_refinement.hpp"
 #include "tide/cmaes.hpp"
 #if __has_include(<IpTNLP.hpp>)
 #include "tide/ipopt/options.hpp"

@@ -134,7 +134,7 @@ class TranscribedNlp {
       load_boundary(x, zb.data());
       f += boundary_cost<double>(zb.data());
     }
-    return f / scales_.objective;
+    return f / signed_objective_scale();
   }
 
   void constraint_values(std::span<const double> xs, std::span<double> g) {
@@ -240,7 +240,7 @@ class TranscribedNlp {
                       std::span<double> values) {
     const double* x = unscale(xs);
     for (Index k : hess_unwritten_) values[k] = 0;
-    const double sigma_u = sigma / scales_.objective;
+    const double sigma_u = sigma / signed_objective_scale();
     if (node_hessian_ == NodeHessian::forward_over_reverse) {
       with_width<&taped_widths>(hess_taped_width_, [&](auto width) {
         hessian_nodes_taped<decltype(width)::value>(x, sigma_u, lambda, values.data());
@@ -279,7 +279,12 @@ class TranscribedNlp {
   double variable_scale(Index j) const { return var_scale_[j]; }
   /// Scale of constraint row r: solver value = unscaled value / scale.
   double constraint_scale(Index r) const { return row_scale_[r]; }
+  /// The problem's objective scale (positive).
   double objective_scale() const { return scales_.objective; }
+  /// +1 when the problem's objective is minimised, -1 when it is maximised: the NLP
+  /// minimises objective_sign() * J / objective_scale().
+  static constexpr double objective_sign() { return ocp::sense_of<P> == ocp::Sense::maximize ? -1.0 : 1.0; }
+  double signed_objective_scale() const { return objective_sign() * scales_.objective; }
   int collocation_count() const { return static_cast<int>(colloc_.size()); }
   /// Colours of the column colouring of the node Jacobian block (directions needed).
   int jacobian_colours() const { return jac_colours_; }
@@ -1259,14 +1264,14 @@ class TranscribedNlp {
       const auto& g = node_globals_[ci];
       for (int a = 0; a < W; ++a)
         if (cost_local[a] && g[a] >= 0)
-          grad_nodes_.add(a, g[a], weights_[ci] * var_scale_[g[a]] / scales_.objective);
+          grad_nodes_.add(a, g[a], weights_[ci] * var_scale_[g[a]] / signed_objective_scale());
     }
     grad_nodes_.finish();
     grad_boundary_.begin_term();
     for (int a = 0; a < Wb; ++a)
       if (bcost_local[a] && boundary_globals_[a] >= 0)
         grad_boundary_.add(a, boundary_globals_[a],
-                           var_scale_[boundary_globals_[a]] / scales_.objective);
+                           var_scale_[boundary_globals_[a]] / signed_objective_scale());
     grad_boundary_.finish();
 
     // Hessian of the Lagrangian, lower triangle, entries scaled by s_zi s_zj.

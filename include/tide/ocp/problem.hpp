@@ -19,9 +19,11 @@
 ///   template <class T> void boundary(x0, xf, t0, tf, p, Vec<T, nb>& b) const;  // when nb > 0
 ///   tide::ocp::Bounds<MyProblem> bounds() const;
 ///   tide::ocp::Scales<MyProblem> scales() const;                               // optional
+///   static constexpr tide::ocp::Sense sense = tide::ocp::Sense::maximize;      // optional
 /// };
 /// @endcode
-/// The objective is minimised: terminal_cost + integral of running_cost.
+/// The objective is terminal_cost + integral of running_cost, minimised unless the problem
+/// declares `sense = Sense::maximize`.
 #pragma once
 
 #include <concepts>
@@ -30,6 +32,9 @@
 #include "tide/ocp/bounds.hpp"
 
 namespace tide::ocp {
+
+/// Whether a problem's objective is minimised (the default) or maximised.
+enum class Sense { minimize, maximize };
 
 namespace detail {
 template <class P> concept declares_np = requires { { P::np } -> std::convertible_to<int>; };
@@ -41,7 +46,15 @@ template <class P> concept declares_fixed_horizon = requires {
 template <class P> concept declares_batch_nodes = requires {
   { P::batch_nodes } -> std::convertible_to<bool>;
 };
+template <class P> concept declares_sense = requires {
+  { P::sense } -> std::convertible_to<Sense>;
+};
 }  // namespace detail
+
+/// The sense of P's objective (minimize unless P declares `sense`).
+template <class P> inline constexpr Sense sense_of = [] {
+  if constexpr (detail::declares_sense<P>) return Sense(P::sense); else return Sense::minimize;
+}();
 
 /// Number of static parameters of P (0 unless P declares np).
 template <class P> inline constexpr int np_of = [] {
