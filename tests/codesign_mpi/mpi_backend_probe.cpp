@@ -13,12 +13,19 @@
 /// static split would leave jobs queued behind the slow one, and the slow job
 /// gives up after 20 s and is lost. (The file assumes ranks that share /tmp,
 /// as under ctest; where a rank cannot open it, the slow job does not wait.)
+/// A third batch, on a communicator of its own with a 1-s rank timeout, has
+/// rank 1 take 4 s over its job (a 3 MB result): rank 0 presumes it dead,
+/// re-runs the job elsewhere, finishes, and stops the workers while rank 1
+/// still works; rank 1 must then drop its result and leave serve(), or the
+/// program never ends (mpirun and MPI_Finalize wait for it; the CTest timeout
+/// fails it).
 /// Prints "N passed, M failed" on rank 0 and exits non-zero on any failure.
 
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -39,7 +46,7 @@ using tide::codesign::MpiSession;
 
 // A request: kind (1 byte), the counter file's path length (4 bytes), path,
 // the number of other jobs the slow job waits for (4 bytes), payload.
-enum Kind : char { kNormal = 'N', kThrow = 'T', kEmptyResult = 'E', kSlow = 'S' };
+enum Kind : char { kNormal = 'N', kThrow = 'T', kEmptyResult = 'E', kSlow = 'S', kLateOnRank1 = 'L' };
 
 struct Request {
   Kind kind = kNormal;
@@ -119,6 +126,12 @@ std::string handler(const std::string& bytes) {
                                    " other results received by rank 0 (hand-out not dynamic)");
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
       }
+      return transform(r.payload);
+    }
+    case kLateOnRank1: {
+      int rank = 0;
+      MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+      if (rank == 1) std::this_thread::sleep_for(std::chrono::seconds(4));
       return transform(r.payload);
     }
     case kThrow:
@@ -216,13 +229,49 @@ void run_batch(MpiBackend& backend, Tally& t, int batch, std::uint32_t seed, std
             tag + "the slow job finished last (the other jobs went to the free workers)");
 }
 
+/// Batch 3 (see the file comment), on `comm` with 3 or more ranks.
+void run_late_rank_batch(MPI_Comm comm, Tally& t) {
+  tide::codesign::MpiFaultOptions fault;
+  fault.min_timeout_s = 1.0;
+  fault.timeout_factor = 1.0;
+  MpiBackend backend(handler, comm, fault);
+  std::vector<std::string> requests, expected;
+  for (std::size_t j = 0; j < 6; ++j) {
+    Request r;
+    r.kind = kLateOnRank1;
+    r.payload.assign((std::size_t{3} << 20) + j, static_cast<char>('a' + j));
+    requests.push_back(encode(r));
+    expected.push_back(transform(r.payload));
+  }
+  std::vector<int> calls(requests.size(), 0);
+  bool same = true;
+  const auto lost = backend.run(requests, [&](std::size_t j, std::string result) {
+    ++calls.at(j);
+    same = same && result == expected.at(j);
+  });
+  t.check(lost.empty() && same && std::all_of(calls.begin(), calls.end(), [](int c) { return c == 1; }),
+          "batch 3: every job done once, with its result, though rank 1 fell silent");
+  t.check(!backend.silent_ranks().empty() && backend.silent_ranks().front().rank == 1,
+          "batch 3: rank 1 was presumed dead");
+  const auto start = std::chrono::steady_clock::now();
+  backend.stop_workers();
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  t.check(backend.unacknowledged_ranks().empty(),
+          "batch 3: every rank, the slow one included, acknowledged the stop (waited " + std::to_string(waited) +
+              " s)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
     MpiSession session(&argc, &argv);
+    MPI_Comm late_comm = MPI_COMM_NULL;  // batch 3's own communicator (collective: every rank)
+    MPI_Comm_dup(MPI_COMM_WORLD, &late_comm);
     if (session.rank() != 0) {
       tide::codesign::serve(handler);
+      if (session.size() >= 3) tide::codesign::serve(handler, late_comm);
+      MPI_Comm_free(&late_comm);
       return 0;
     }
     Tally t;
@@ -251,6 +300,9 @@ int main(int argc, char** argv) {
     } catch (const tide::Error&) {
       t.check(true, "run() after stop_workers() is refused");
     }
+    t.check(backend.unacknowledged_ranks().empty(), "every rank acknowledged the stop");
+    if (size >= 3) run_late_rank_batch(late_comm, t);
+    MPI_Comm_free(&late_comm);
     std::cout << "mpi_backend_probe on " << size << " rank(s): " << t.passed << " passed, " << t.failed
               << " failed" << std::endl;
     return t.failed == 0 ? 0 : 1;

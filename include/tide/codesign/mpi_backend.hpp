@@ -30,8 +30,17 @@
 /// in flight. A worker whose handler throws is not a dead rank: that job is
 /// reported lost and the worker carries on.
 ///
+/// Shutdown. stop_workers() sends the stop to every worker, the ones presumed
+/// dead included, because a rank that was only slow must leave serve() too:
+/// mpirun, and rank 0's MPI_Finalize, wait for every live rank to finish. It
+/// then waits (at most MpiFaultOptions::stop_wait_s) for each rank's
+/// acknowledgement, receiving and discarding late results meanwhile, so that a
+/// slow rank's result send (which may wait for rank 0 to receive it) cannot
+/// block that rank. A worker that finishes a job after the stop has arrived
+/// drops the result and leaves.
+///
 /// The communicator must carry no other traffic between rank 0 and the workers
-/// while run() and serve() are active (tags 7301..7304 are used); pass a
+/// while run() and serve() are active (tags 7301..7305 are used); pass a
 /// communicator of its own (MPI_Comm_dup on every rank) to share MPI with other
 /// code. With the default error handler (MPI_ERRORS_ARE_FATAL) MPI aborts the
 /// job itself on a failed call; every return code is still checked, so that a
@@ -74,6 +83,7 @@ inline constexpr int mpi_tag_job = 7301;     ///< rank 0 -> worker: one request
 inline constexpr int mpi_tag_result = 7302;  ///< worker -> rank 0: the result of its job
 inline constexpr int mpi_tag_failed = 7303;  ///< worker -> rank 0: its job threw (payload: the message)
 inline constexpr int mpi_tag_stop = 7304;    ///< rank 0 -> worker: leave serve()
+inline constexpr int mpi_tag_stopped = 7305; ///< worker -> rank 0: leaving serve() (the stop's acknowledgement)
 
 inline std::string mpi_error_string(int code) {
   char text[MPI_MAX_ERROR_STRING];
@@ -199,6 +209,7 @@ class MpiSession {
 struct MpiFaultOptions {
   double min_timeout_s = 60.0;  ///< the floor of the rank timeout [s] (> 0)
   double timeout_factor = 10.0; ///< times the longest job seen so far (>= 1)
+  double stop_wait_s = 10.0;    ///< stop_workers(): how long to wait for the ranks' acknowledgements [s] (>= 0)
 };
 
 /// The MPI backend, on rank 0 of `comm`: ranks 1..size-1 are the workers, each
@@ -217,6 +228,8 @@ class MpiBackend final : public Backend {
     TIDE_CHECK(fault_.min_timeout_s > 0.0 && fault_.timeout_factor >= 1.0, tide::OptionError,
                "MPI backend: rank timeout floor " << fault_.min_timeout_s << " s and factor " << fault_.timeout_factor
                                                   << "; expected a floor > 0 and a factor >= 1");
+    TIDE_CHECK(fault_.stop_wait_s >= 0.0, tide::OptionError,
+               "MPI backend: stop wait " << fault_.stop_wait_s << " s; expected >= 0");
     detail::mpi_require_initialised("MPI backend");
     int rank = 0;
     detail::mpi_check(MPI_Comm_rank(comm_, &rank), "MPI_Comm_rank");
@@ -380,38 +393,62 @@ class MpiBackend final : public Backend {
   const std::vector<std::pair<std::size_t, std::string>>& failures() const { return failures_; }
 
   /// Sends the stop tag to every worker rank, once (later calls do nothing;
-  /// nothing is sent once MPI is finalised). run() is an error afterwards.
+  /// nothing is sent once MPI is finalised), and waits for the ranks'
+  /// acknowledgements (see the file comment). run() is an error afterwards.
+  /// Never throws for one rank's failure: the other ranks must still be stopped.
   void stop_workers() {
     if (stopped_) return;
     stopped_ = true;
     int finalised = 0;
     detail::mpi_check(MPI_Finalized(&finalised), "MPI_Finalized");
     if (finalised) return;
-    // Non-blocking, and waited for only so long: a rank that died unnoticed (idle since its
-    // last job) would block a plain send forever, and a stop still in flight when MPI_Finalize
-    // starts may never reach a live rank, which then keeps Finalize waiting. A silent rank's
-    // pending request keeps its bytes (released on purpose: the rank may still read them).
+    // Non-blocking: a rank that died would block a plain send forever. A pending job request
+    // keeps its bytes (released on purpose: a slow rank may still read them).
     std::vector<MPI_Request> stops;
+    std::vector<char> acknowledged(static_cast<std::size_t>(size_), 1);
+    int waiting = 0;
     for (int w = 1; w < size_; ++w) {
       Slot& s = slots_[static_cast<std::size_t>(w)];
       if (s.send != MPI_REQUEST_NULL) {
         MPI_Request_free(&s.send);
         new std::string(std::move(s.outbox));  // NOLINT: outlives the request on purpose
       }
-      if (s.silent) continue;  // dead, or busy with a job nobody waits for
-      stops.push_back(MPI_REQUEST_NULL);
-      detail::mpi_check(MPI_Isend(nullptr, 0, MPI_BYTE, w, detail::mpi_tag_stop, comm_, &stops.back()),
-                        "MPI_Isend (stop)");
+      MPI_Request r = MPI_REQUEST_NULL;
+      if (MPI_Isend(nullptr, 0, MPI_BYTE, w, detail::mpi_tag_stop, comm_, &r) != MPI_SUCCESS) continue;
+      stops.push_back(r);
+      acknowledged[static_cast<std::size_t>(w)] = 0;
+      ++waiting;
     }
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    for (int all = 0; !all && std::chrono::steady_clock::now() < deadline;) {
-      detail::mpi_check(MPI_Testall(static_cast<int>(stops.size()), stops.data(), &all, MPI_STATUSES_IGNORE),
-                        "MPI_Testall (stop)");
-      if (!all) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    // Until every rank has acknowledged (a dead one never does), receive whatever arrives: the
+    // acknowledgements, and results of jobs nobody waits for any more.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                                 std::chrono::duration<double>(fault_.stop_wait_s));
+    MPI_Status status;
+    while (waiting > 0 && detail::mpi_wait_message_until(MPI_ANY_SOURCE, comm_, deadline, status)) {
+      char sink = 0;
+      int count = 0;
+      if (MPI_Get_count(&status, MPI_BYTE, &count) != MPI_SUCCESS || count < 0) count = 0;
+      std::string bytes(static_cast<std::size_t>(count), '\0');
+      if (MPI_Recv(count > 0 ? bytes.data() : &sink, count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, comm_,
+                   MPI_STATUS_IGNORE) != MPI_SUCCESS)
+        break;
+      const auto w = static_cast<std::size_t>(status.MPI_SOURCE);
+      if (status.MPI_TAG == detail::mpi_tag_stopped && w < acknowledged.size() && !acknowledged[w]) {
+        acknowledged[w] = 1;
+        --waiting;
+      }
     }
+    for (int w = 1; w < size_; ++w)
+      if (!acknowledged[static_cast<std::size_t>(w)]) unacknowledged_.push_back(w);
+    int all = 0;
+    (void)MPI_Testall(static_cast<int>(stops.size()), stops.data(), &all, MPI_STATUSES_IGNORE);
     for (MPI_Request& r : stops)
-      if (r != MPI_REQUEST_NULL) MPI_Request_free(&r);  // a rank that died unnoticed
+      if (r != MPI_REQUEST_NULL) MPI_Request_free(&r);  // a rank that died
   }
+
+  /// The worker ranks that did not acknowledge the stop within the stop wait
+  /// (dead, or busy with a job: they leave serve() when it ends), ascending.
+  const std::vector<int>& unacknowledged_ranks() const { return unacknowledged_; }
 
  private:
   // What a worker rank holds: a job of run `run` (-1: idle) handed out at `since`.
@@ -430,6 +467,7 @@ class MpiBackend final : public Backend {
   long run_ = 0;
   double longest_job_s_ = 0.0;
   std::vector<SilentRank> silent_events_;
+  std::vector<int> unacknowledged_;
   int size_ = 1;
   bool stopped_ = false;
   std::vector<std::pair<std::size_t, std::string>> failures_;
@@ -446,13 +484,16 @@ inline void serve(const JobHandler& handler, MPI_Comm comm = MPI_COMM_WORLD) {
   int rank = 0;
   detail::mpi_check(MPI_Comm_rank(comm, &rank), "MPI_Comm_rank");
   TIDE_CHECK(rank != 0, tide::Error, "MPI serve: called on rank 0, which coordinates (it constructs the MpiBackend)");
+  const auto acknowledge_stop = [&] {
+    detail::mpi_check(MPI_Send(nullptr, 0, MPI_BYTE, 0, detail::mpi_tag_stopped, comm), "MPI_Send (stopped)");
+  };
   for (;;) {
     const MPI_Status status = detail::mpi_wait_message(0, comm);
     TIDE_CHECK(status.MPI_TAG == detail::mpi_tag_job || status.MPI_TAG == detail::mpi_tag_stop, tide::Error,
                "MPI serve: rank " << rank << " received tag " << status.MPI_TAG << " from rank 0; expected "
                                   << detail::mpi_tag_job << " (job) or " << detail::mpi_tag_stop << " (stop)");
     const std::string request = detail::mpi_receive(status, comm);
-    if (status.MPI_TAG == detail::mpi_tag_stop) return;
+    if (status.MPI_TAG == detail::mpi_tag_stop) return acknowledge_stop();
     std::string result, failure;
     bool ok = false;
     try {
@@ -463,6 +504,15 @@ inline void serve(const JobHandler& handler, MPI_Comm comm = MPI_COMM_WORLD) {
       failure = e.what();
     } catch (...) {
       failure = "unknown exception";
+    }
+    // A stop that came while the job ran: rank 0 no longer waits for the result (and may not
+    // receive it at all, which would block a large send), so drop it and leave.
+    int stop_pending = 0;
+    MPI_Status stop_status;
+    detail::mpi_check(MPI_Iprobe(0, detail::mpi_tag_stop, comm, &stop_pending, &stop_status), "MPI_Iprobe");
+    if (stop_pending) {
+      (void)detail::mpi_receive(stop_status, comm);
+      return acknowledge_stop();
     }
     if (ok) {
       detail::mpi_send(result, 0, detail::mpi_tag_result, comm, "result");
