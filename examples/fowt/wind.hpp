@@ -26,6 +26,7 @@ inline double weibull_pdf(double u, double k = environment.weibull_shape,
 
 /// Number of wind bins of the paper: 3, 4, ..., 25 m/s.
 inline constexpr int wind_bin_count = 23;
+inline constexpr double wind_bin_first = 3.0;  ///< u_0 [m/s]; bin j is u_j = 3 + j m/s
 
 /// The paper's wind bins and their normalised probabilities (spec e.1): the Weibull pdf at
 /// u_j = 3..25 m/s, normalised to sum 1.
@@ -41,7 +42,7 @@ inline WindBins weibull_bins(double k = environment.weibull_shape,
   WindBins b;
   for (int j = 0; j < wind_bin_count; ++j) {
     const auto i = static_cast<std::size_t>(j);
-    b.speed[i] = 3.0 + j;
+    b.speed[i] = wind_bin_first + j;
     b.weight[i] = weibull_pdf(b.speed[i], k, c);
     b.pdf_sum += b.weight[i];
   }

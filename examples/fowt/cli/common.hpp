@@ -11,6 +11,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -32,6 +33,7 @@
 #include "fowt/inner_loop.hpp"
 #include "fowt/mooring.hpp"
 #include "fowt/oloc_output.hpp"
+#include "fowt/waves.hpp"
 #include "registry.hpp"
 
 namespace fowt::cli {
@@ -126,6 +128,43 @@ inline void add_mooring_option(CLI::App& sub, std::string& mooring, const std::s
 inline void add_workers_option(CLI::App& sub, int& workers) {
   sub.add_option("--workers", workers, "worker processes (default 0: the machine's cores; up to 256)")
       ->check(integer_in(OptionRanges::workers_min, OptionRanges::workers_max));
+}
+
+/// The sea of --waves, --hs, --tp and --seed (fowt fatigue, fowt oloc).
+struct WaveArgs {
+  static constexpr double hs_min = 0.1, hs_max = 20.0;  ///< [m]
+  static constexpr double tp_min = 1.0, tp_max = 30.0;  ///< [s]
+  static constexpr long long seed_max = 4294967295LL;   ///< mt19937 seeds are 32-bit
+  bool enabled = false;
+  double hs = SeaState{}.significant_height;
+  double tp = SeaState{}.peak_period;
+  long long seed = WaveOptions{}.seed;
+  /// The bins' sea of these options (bin j sees seed + j, inner_loop.hpp).
+  BinWaves bin_waves() const {
+    BinWaves w;
+    w.enabled = enabled;
+    w.sea.significant_height = hs;
+    w.sea.peak_period = tp;
+    w.seed = static_cast<std::uint32_t>(seed);
+    return w;
+  }
+};
+
+/// Adds --waves, --hs, --tp and --seed (the last three need --waves); `where` says what is
+/// solved in the sea (e.g. "every bin").
+inline void add_wave_options(CLI::App& sub, WaveArgs& w, const std::string& where) {
+  auto* waves = sub.add_flag("--waves", w.enabled, "solve " + where + " in a JONSWAP sea (default: still water)");
+  sub.add_option("--hs", w.hs, "significant wave height [m], 0.1 to 20 (default 6; needs --waves)")
+      ->check(number_in(WaveArgs::hs_min, WaveArgs::hs_max, "m"))
+      ->needs(waves);
+  sub.add_option("--tp", w.tp, "peak period [s], 1 to 30 (default 10; needs --waves)")
+      ->check(number_in(WaveArgs::tp_min, WaveArgs::tp_max, "s"))
+      ->needs(waves);
+  sub.add_option("--seed", w.seed,
+                 "base seed of the wave phases, 0 to 4294967295 (default 123456789; bin j uses seed + j; "
+                 "needs --waves)")
+      ->check(integer_in(0, WaveArgs::seed_max))
+      ->needs(waves);
 }
 
 /// The design of --design, or the baseline when none was given.

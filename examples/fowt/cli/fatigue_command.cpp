@@ -28,10 +28,7 @@ using fowt::cli::OptionRanges;
 using fowt::cli::Runner;
 
 struct FatigueArgs {
-  bool waves = false;
-  double hs = fowt::SeaState{}.significant_height;
-  double tp = fowt::SeaState{}.peak_period;
-  long long seed = fowt::WaveOptions{}.seed;
+  fowt::cli::WaveArgs sea;
   double sn_slope = 4.0;
   double stress_limit_mpa = 45.0;
   double sample_step = 0.05;
@@ -47,9 +44,6 @@ struct FatigueArgs {
 
 /// Ranges of the options of `fowt fatigue` (docs/fowt.md, "Contract").
 struct FatigueRanges {
-  static constexpr double hs_min = 0.1, hs_max = 20.0;          ///< [m]
-  static constexpr double tp_min = 1.0, tp_max = 30.0;          ///< [s]
-  static constexpr long long seed_max = 4294967295LL;           ///< mt19937 seeds are 32-bit
   static constexpr double slope_min = 1.0, slope_max = 20.0;    ///< Woehler exponent m
   static constexpr double step_min = 0.001, step_max = 1.0;     ///< sampling of the histories [s]
 };
@@ -130,10 +124,7 @@ int run_fatigue(const GlobalOptions& g, const FatigueArgs& a, std::ostream& out)
   o.method = fowt::cli::oloc_method_of(a.method, a.intervals, a.nodes, a.mooring);
   o.workers = a.workers;
   o.warm_start = !a.cold_start;
-  o.waves.enabled = a.waves;
-  o.waves.sea.significant_height = a.hs;
-  o.waves.sea.peak_period = a.tp;
-  o.waves.seed = static_cast<std::uint32_t>(a.seed);
+  o.waves = a.sea.bin_waves();
   const double dt = a.mesh_points ? 0.0 : a.sample_step;
   o.bin_record = [dt](const fowt::OlocSolution& s) {
     const auto [t, sigma] = base_stress_history(s, dt);
@@ -196,7 +187,7 @@ int run_fatigue(const GlobalOptions& g, const FatigueArgs& a, std::ostream& out)
                      {"weight", b.weight},
                      {"p_out_w", br.p_out_w},
                      {"status", tide::nlp::to_string(br.status)},
-                     {"wave_seed", a.waves ? nlohmann::json(fowt::bin_wave_seed(o.waves.seed, index[k]))
+                     {"wave_seed", a.sea.enabled ? nlohmann::json(fowt::bin_wave_seed(o.waves.seed, index[k]))
                                            : nlohmann::json(nullptr)},
                      {"max_base_stress_pa", b.max_abs_stress},
                      {"mean_base_stress_pa", b.mean_stress},
@@ -209,9 +200,9 @@ int run_fatigue(const GlobalOptions& g, const FatigueArgs& a, std::ostream& out)
                                                                     1.0 * fs.simulated_seconds, fs)}});
   }
   nlohmann::json sea = nullptr;
-  if (a.waves)
-    sea = {{"significant_height_m", a.hs},
-           {"peak_period_s", a.tp},
+  if (a.sea.enabled)
+    sea = {{"significant_height_m", a.sea.hs},
+           {"peak_period_s", a.sea.tp},
            {"peak_shape", fowt::peak_shape_of(o.waves.sea)},
            {"seed", o.waves.seed},
            {"bin_seed_rule", "seed + j, j = 0 for the 3 m/s bin (u_j = 3 + j m/s)"}};
@@ -229,7 +220,7 @@ int run_fatigue(const GlobalOptions& g, const FatigueArgs& a, std::ostream& out)
                                                                     std::max(1L, std::lround(fs.simulated_seconds / dt)))},
                    {"sampling", a.mesh_points ? "mesh points" : "uniform"},
                    {"warm_start", !a.cold_start},
-                   {"waves", a.waves},
+                   {"waves", a.sea.enabled},
                    {"sea_state", sea},
                    {"slopes", slopes},
                    {"aep_gwh", r.aep_gwh},
@@ -253,9 +244,9 @@ int run_fatigue(const GlobalOptions& g, const FatigueArgs& a, std::ostream& out)
   if (g.json) {
     out << j.dump(2) << "\n";
   } else {
-    out << "Fatigue of the tower base over a 20-year life, " << (a.waves ? "JONSWAP" : "still water");
-    if (a.waves)
-      out << " Hs " << a.hs << " m, Tp " << a.tp << " s, seed " << o.waves.seed << " (+ j for bin j)";
+    out << "Fatigue of the tower base over a 20-year life, " << (a.sea.enabled ? "JONSWAP" : "still water");
+    if (a.sea.enabled)
+      out << " Hs " << a.sea.hs << " m, Tp " << a.sea.tp << " s, seed " << o.waves.seed << " (+ j for bin j)";
     out << "; OLOC stress limit " << a.stress_limit_mpa << " MPa\n";
     out << "  wind    weight  max |sigma| [MPa]  mean [MPa]  max range [MPa]  cycles  lifetime damage share\n";
     for (const auto& b : jbins)
@@ -293,19 +284,7 @@ const fowt::cli::Registration fatigue{{
     "slopes[], bins[] with damage and cycles, sea_state)",
     [](CLI::App& sub, const GlobalOptions& g) -> Runner {
       auto a = std::make_shared<FatigueArgs>();
-      auto* waves = sub.add_flag("--waves", a->waves,
-                                 "solve every bin in a JONSWAP sea (default: still water)");
-      sub.add_option("--hs", a->hs, "significant wave height [m], 0.1 to 20 (default 6; needs --waves)")
-          ->check(fowt::cli::number_in(FatigueRanges::hs_min, FatigueRanges::hs_max, "m"))
-          ->needs(waves);
-      sub.add_option("--tp", a->tp, "peak period [s], 1 to 30 (default 10; needs --waves)")
-          ->check(fowt::cli::number_in(FatigueRanges::tp_min, FatigueRanges::tp_max, "s"))
-          ->needs(waves);
-      sub.add_option("--seed", a->seed,
-                     "base seed of the wave phases, 0 to 4294967295 (default 123456789; bin j uses seed + j; "
-                     "needs --waves)")
-          ->check(fowt::cli::integer_in(0, FatigueRanges::seed_max))
-          ->needs(waves);
+      fowt::cli::add_wave_options(sub, a->sea, "every bin");
       sub.add_option("--sn-slope", a->sn_slope,
                      "Woehler exponent m of the headline result, 1 to 20 (default 4; m = 3, 4, 5 are always reported)")
           ->check(fowt::cli::number_in(FatigueRanges::slope_min, FatigueRanges::slope_max));

@@ -38,6 +38,7 @@ struct OlocArgs {
   std::string tower_drag = "both";
   double wind = 11.0;
   std::string controls_file;
+  fowt::cli::WaveArgs sea;  ///< oloc only
 };
 
 using fowt::cli::OptionRanges;
@@ -91,7 +92,15 @@ int run_oloc(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
   const std::string name = oloc_file_name(a.wind);
   if (!a.out_dir.empty()) fowt::cli::check_output_dir("--out", a.out_dir, fowt::cli::result_names(name));
   const fowt::PlantDesign d = fowt::cli::design_of(g);
-  const auto s = fowt::solve_oloc(d, fowt::rotor_tables_of(d), a.wind, settings_of(a), method_of(a));
+  // In waves the bin's sea is the one `fowt fatigue --waves` and the AEP solve in the bin
+  // nearest this wind (bin j = round(wind - 3) sees seed + j), so the trajectories match theirs.
+  const int bin = static_cast<int>(std::lround(a.wind - fowt::wind_bin_first));
+  const fowt::BinWaves waves = a.sea.bin_waves();
+  fowt::PlantOptions po;
+  po.mooring = method_of(a).mooring;
+  const auto s = fowt::solve_oloc_for(
+      fowt::make_bin_plant(d, fowt::rotor_tables_of(d), a.wind, po, fowt::bin_wave_field(waves, bin)), a.wind,
+      settings_of(a), method_of(a));
   const auto& b = s.summary;
   // The files first: a closed stdout must not lose them. A failed solve's trajectory goes to
   // oloc_<10U>.incomplete.csv and leaves a converged one's file alone.
@@ -105,6 +114,11 @@ int run_oloc(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
   const fowt::DenseMaxima dense = s.ocp.solution.times().size() > 0 ? fowt::dense_maxima(*s.problem, s.ocp.solution)
                                                                     : fowt::DenseMaxima{};
   extra["dense_sample_s"] = dense.sample_step_s;
+  extra["sea_state"] = a.sea.enabled ? nlohmann::json{{"significant_height_m", a.sea.hs},
+                                                      {"peak_period_s", a.sea.tp},
+                                                      {"peak_shape", fowt::peak_shape_of(waves.sea)},
+                                                      {"seed", fowt::bin_wave_seed(waves.seed, bin)}}
+                                     : nlohmann::json(nullptr);
   const std::vector<fowt::cli::Field> fields{
       {"p_out_w", "P_out (eq. 16)", b.p_out_w, "W"},
       {"iterations", "Ipopt iterations", static_cast<double>(b.iterations), ""},
@@ -226,11 +240,12 @@ int run_simulate(const GlobalOptions& g, const OlocArgs& a, std::ostream& out) {
 const fowt::cli::Registration oloc{{
     "oloc",
     "open-loop optimal control of one wind bin (JSON keys p_out_w, status, iterations, seconds, "
-    "max_stress_pa, max_pitch_deg at the mesh points, the same with _dense on the interpolant); "
-    "--out DIR writes the trajectories as CSV",
+    "max_stress_pa, max_pitch_deg at the mesh points, the same with _dense on the interpolant; "
+    "sea_state with --waves); --out DIR writes the trajectories as CSV",
     [](CLI::App& sub, const GlobalOptions& g) -> Runner {
       auto a = std::make_shared<OlocArgs>();
       add_common(sub, *a);
+      fowt::cli::add_wave_options(sub, a->sea, "the bin (the sea of the nearest bin j: seed + j)");
       add_bin_wind(sub, a->wind, "nominal (90-m) mean wind of the bin [m/s], 3 to 25");
       return [a, &g](std::ostream& out) { return run_oloc(g, *a, out); };
     },

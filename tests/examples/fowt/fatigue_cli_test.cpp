@@ -1,13 +1,15 @@
 // End-to-end tests of `fowt fatigue`: bad numbers and option combinations exit 2 with one line
 // quoting the value typed, before any work; a coarse-mesh run's JSON is consistent (the bins'
 // lifetime damages sum to 1 at the design strength, m = 3, 4, 5 reported, the headline slope's
-// strength among them, every strength above the peak stress).
+// strength among them, every strength above the peak stress); `fowt oloc --waves` solves the sea
+// of the same bin as `fowt fatigue --waves`.
 // The executable is looked up in the build tree; the tests are skipped when it was not built.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -106,6 +108,37 @@ TEST(FowtFatigueCli, CoarseRunIsConsistent) {
     EXPECT_GE(b.at("cycles").get<double>(), 0.0);
   }
   EXPECT_NEAR(total, 1.0, 1e-9);
+}
+
+TEST(FowtFatigueCli, OlocInWavesIsTheFatigueBin) {
+  if (!built()) GTEST_SKIP() << "fowt not built";
+  // Cold-started bins solve from the default guess, as `oloc` does: the 12 m/s bin (j = 9,
+  // seed 7 + 9) is then the same problem solved along the same path, so equal to 1e-12.
+  const std::string mesh = " --intervals 10 --nodes 3";
+  const RunResult f = run("--json fatigue --waves --seed 7 --cold-start --workers 2" + mesh);
+  ASSERT_EQ(f.code, 0) << f.err;
+  const auto fj = nlohmann::json::parse(f.out);
+  const auto& bin = fj.at("bins").at(9);
+  ASSERT_EQ(bin.at("wind_mps").get<double>(), 12.0);
+  EXPECT_EQ(bin.at("wave_seed").get<long long>(), 16);
+  const RunResult w = run("--json oloc --wind 12 --waves --seed 7" + mesh);
+  ASSERT_EQ(w.code, 0) << w.err;
+  const auto wj = nlohmann::json::parse(w.out);
+  EXPECT_EQ(wj.at("sea_state").at("seed").get<long long>(), 16);
+  EXPECT_NEAR(wj.at("p_out_w").get<double>(), bin.at("p_out_w").get<double>(),
+              1e-12 * bin.at("p_out_w").get<double>());
+  // Another sea gives another optimum, and still water has no sea state.
+  const RunResult s = run("--json oloc --wind 12" + mesh);
+  ASSERT_EQ(s.code, 0) << s.err;
+  const auto sj = nlohmann::json::parse(s.out);
+  EXPECT_TRUE(sj.at("sea_state").is_null());
+  EXPECT_GT(std::abs(sj.at("p_out_w").get<double>() - wj.at("p_out_w").get<double>()), 1.0) << "waves change P_out";
+  // The sea's options need --waves.
+  for (const char* args : {"oloc --wind 12 --hs 5", "oloc --wind 12 --seed 3", "oloc --wind 12 --waves --tp 40"}) {
+    const RunResult r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << args;
+  }
 }
 
 }  // namespace
