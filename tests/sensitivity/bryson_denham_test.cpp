@@ -79,10 +79,11 @@ struct Case {
   double analytic_tolerance;  // |dJ/dl + 36| (the optimum is not smooth: low order)
 };
 
+// Tolerances: about 3x the discretisation error measured on these meshes (0.48, 1.2e-4, 1.8e-4).
 std::vector<Case> cases() {
-  return {{Method::Trapezoidal, Mesh::uniform(36), 3.0},
-          {Method::HermiteSimpson, Mesh::uniform(36), 0.5},
-          {Method::Radau, Mesh::uniform(18, 3), 0.5}};
+  return {{Method::Trapezoidal, Mesh::uniform(36), 1.5},
+          {Method::HermiteSimpson, Mesh::uniform(36), 4e-4},
+          {Method::Radau, Mesh::uniform(18, 3), 6e-4}};
 }
 
 TEST(BrysonDenhamSensitivity, StateLimitDerivativeFromTheActivePathConstraints) {
