@@ -98,7 +98,7 @@ def main():
             codesign[f[len("codesign_"):-len(".json")]] = load(os.path.join(tables, f), c)
     for name in ("tower-45-seed1", "tower-blade-45", "tower-90"):
         c.check(name in codesign, f"co-design run {name}")
-    lines += ["## Table 3: co-design", "", "| run | AEP [GWh] | tower [t] | evaluations | termination | wall [s] |",
+    lines += ["## Table 3: co-design", "", "| run | AEP [GWh] | tower [t] | evaluations | termination | wall, all starts [s] |",
               "|---|---|---|---|---|---|"]
     for name, j in codesign.items():
         if j is None:
@@ -115,7 +115,7 @@ def main():
                     f"codesign {name}: AEP {j['aep_gwh']} is the archive's best evaluated design ({best})")
         c.check(os.path.isfile(archive + ".design.json"), f"design file of {name}")
         lines.append(f"| {name} | {j['aep_gwh']:.4f} | {j['tower_mass_kg'] / 1e3:.1f} | {j['evaluations']} | "
-                     f"{j['termination']} | {j.get('wall_seconds', float('nan')):.0f} |")
+                     f"{j['termination']} | {j.get('elapsed_seconds', float('nan')):.0f} |")
     c.check(os.path.isfile(os.path.join(tables, "table3.md")), "table3.md")
     base = load(os.path.join(tables, "baseline_aep.json"), c)
     t45, t90, tb = (codesign.get(k) for k in ("tower-45-seed1", "tower-90", "tower-blade-45"))

@@ -120,7 +120,20 @@ class FowtCodesign {
   }
 
   /// What changes results besides the vector (recorded in and checked against the archive).
-  std::string fingerprint() const {
+  std::string fingerprint() const { return fingerprint_json().dump(); }
+
+  /// The fingerprint as archives written before a field was added spell it (accepted on
+  /// resume): without the tower-mass cap when there is none (its default reproduces them).
+  std::vector<std::string> fingerprint_aliases() const {
+    nlohmann::json j = fingerprint_json();
+    auto& constraints = j["space"]["constraints"];
+    if (!constraints.contains("tower_mass_max_t") || !constraints["tower_mass_max_t"].is_null()) return {};
+    constraints.erase("tower_mass_max_t");
+    return {j.dump()};
+  }
+
+ private:
+  nlohmann::json fingerprint_json() const {
     nlohmann::json j{{"space", s_.space.to_json()},
                      {"stress_limit_pa", s_.oloc.stress_limit},
                      {"stress_location", s_.oloc.stress_location == StressLocation::OverHeight ? "height" : "base"},
@@ -132,10 +145,9 @@ class FowtCodesign {
                      {"tolerance", s_.method.tolerance},
                      {"mooring", s_.method.mooring == MooringModelKind::Catenary ? "catenary" : "nn"},
                      {"ballast_total_mass_kg", s_.ballast_total_mass}};
-    return j.dump();
+    return j;
   }
 
- private:
   /// The rotor tables of the design's blade: the shared baseline tables for
   /// tower-only studies, else built once per design in this process.
   std::shared_ptr<const RotorTables> tables_for(const Eigen::VectorXd& x, const PlantDesign& d) const {

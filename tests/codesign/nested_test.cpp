@@ -226,6 +226,40 @@ TEST(NestedCodesign, AnArchiveOfAnotherStudyIsRefusedAndLeftUntouched) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(NestedCodesign, AnEarlierSpellingOfTheFingerprintIsAcceptedOnlyWhenListed) {
+  const classic::ActuatorCodesign study;
+  const auto dir = scratch("alias");
+  const auto path = (dir / "run.sqlite").string();
+  auto o = actuator_options();
+  o.optimizer.max_evaluations = 12;
+  o.fingerprint = "{\"a\":1}";
+  {
+    cd::Archive archive(path, cd::Archive::Mode::Create);
+    cd::ProcessBackend backend(1, cd::scenario_handler(study));
+    cd::run_nested(study, o, backend, archive);
+  }
+  o.fingerprint = "{\"a\":1,\"b\":null}";  // the study's fingerprint gained a field
+  {
+    cd::Archive archive(path, cd::Archive::Mode::Resume);
+    cd::ProcessBackend backend(1, cd::scenario_handler(study));
+    try {
+      cd::run_nested(study, o, backend, archive);
+      FAIL() << "a fingerprint that differs and is not an alias was accepted";
+    } catch (const tide::OptionError& e) {
+      EXPECT_NE(std::string(e.what()).find("'fingerprint'"), std::string::npos) << e.what();
+    }
+  }
+  o.fingerprint_aliases = {"{\"a\":2}", "{\"a\":1}"};
+  {
+    cd::Archive archive(path, cd::Archive::Mode::Resume);
+    cd::ProcessBackend backend(1, cd::scenario_handler(study));
+    const auto r = cd::run_nested(study, o, backend, archive);
+    EXPECT_TRUE(r.resumed);
+    EXPECT_EQ(r.evaluations, 12);
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(NestedCodesign, BadOptionsAreRefusedBeforeAnythingIsWritten) {
   const classic::ActuatorCodesign study;
   auto o = actuator_options();

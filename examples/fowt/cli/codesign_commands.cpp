@@ -110,6 +110,7 @@ std::optional<CodesignOutcome> codesign_once(const CodesignArgs& a, const fowt::
   tide::codesign::NestedOptions o;
   o.study = "fowt.codesign." + fowt::to_string(s.space.variables);
   o.fingerprint = study.fingerprint();
+  o.fingerprint_aliases = study.fingerprint_aliases();
   o.variables = s.space.names();
   o.maximize = true;
   o.warm_start = !a.no_warm_start;

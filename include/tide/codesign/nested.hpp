@@ -52,6 +52,10 @@ struct NestedOptions {
   cmaes::Options optimizer;  ///< max_evaluations 0 on resume: the archived run's budget
   std::string study;                   ///< the study's name (an archive of another study is refused)
   std::string fingerprint;             ///< everything else that changes results (checked on resume)
+  /// Earlier spellings of the same fingerprint that an archive may hold, accepted on resume:
+  /// a study whose fingerprint gained a field lists the spelling without it, when the field's
+  /// default reproduces the older runs (so their archives stay resumable).
+  std::vector<std::string> fingerprint_aliases;
   std::vector<std::string> variables;  ///< names of the plant coordinates
   bool maximize = false;               ///< the objective is maximised (AEP): CMA-ES sees its negative
   bool evaluate_initial = true;        ///< evaluate x0 first (generation 0): reference and warm source
@@ -151,7 +155,10 @@ class NestedRun {
     if (archive_.run_value("study")) {
       for (const auto& [key, value] : id) {
         const auto stored = archive_.run_value(key);
-        TIDE_CHECK(stored && *stored == value, tide::OptionError,
+        const bool alias = key == "fingerprint" && stored &&
+                           std::find(o_.fingerprint_aliases.begin(), o_.fingerprint_aliases.end(), *stored) !=
+                               o_.fingerprint_aliases.end();
+        TIDE_CHECK(stored && (*stored == value || alias), tide::OptionError,
                    "archive '" << archive_.path() << "' is of another study or setting: '" << key << "' is "
                                << (stored ? *stored : std::string("missing")) << " there and " << value
                                << " here (continue it with the options it was started with)");

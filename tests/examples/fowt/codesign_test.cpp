@@ -68,6 +68,20 @@ TEST(FowtCodesign, ObjectiveIsTheWeightedAepOfTheBins) {
   EXPECT_NEAR(study.objective(study.settings().space.initial(), out), wh / 1e9, 1e-12 * wh / 1e9);
 }
 
+TEST(FowtCodesign, ArchivesFromBeforeTheMassCapStayResumable) {
+  // Without a cap the fingerprint's alias is the spelling before the cap existed: the same
+  // JSON without the key; with a cap there is no alias (no older run had one).
+  auto s = short_settings();
+  const fowt::FowtCodesign uncapped(s);
+  auto j = nlohmann::json::parse(uncapped.fingerprint());
+  ASSERT_TRUE(j["space"]["constraints"].contains("tower_mass_max_t"));
+  j["space"]["constraints"].erase("tower_mass_max_t");
+  ASSERT_EQ(uncapped.fingerprint_aliases().size(), 1u);
+  EXPECT_EQ(uncapped.fingerprint_aliases()[0], j.dump());
+  s.space.constraints.tower_mass_max_kg = 350e3;
+  EXPECT_TRUE(fowt::FowtCodesign(s).fingerprint_aliases().empty());
+}
+
 TEST(FowtCodesign, TheFingerprintChangesWithWhatChangesResults) {
   auto s = short_settings();
   const std::string a = fowt::FowtCodesign(s).fingerprint();
