@@ -102,7 +102,7 @@ std::optional<NestedResult> launch(const S& study, NestedOptions options, const 
                                               << "(link tide::mpi before tide::ipopt)");
   }
   if (session.rank() != 0) {
-    serve(scenario_handler(study));
+    if (serve(scenario_handler(study))) session.skip_finalize();  // a rank died
     return std::nullopt;
   }
   std::optional<NestedResult> result;
@@ -113,8 +113,11 @@ std::optional<NestedResult> launch(const S& study, NestedOptions options, const 
       result = NestedRun<S>(study, std::move(options), ranks, archive).run();
     } catch (...) {
       ranks.stop_workers();  // the workers must not wait for jobs forever
+      if (ranks.lost_a_rank()) session.skip_finalize();
       throw;
     }
+    ranks.stop_workers();
+    if (ranks.lost_a_rank()) session.skip_finalize();
   }
   return result;
 #else

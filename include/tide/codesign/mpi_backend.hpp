@@ -181,10 +181,17 @@ class MpiSession {
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
   ~MpiSession() {
-    if (!owns_) return;
+    if (!owns_ || skip_finalize_) return;
     int finalised = 0;
     if (MPI_Finalized(&finalised) == MPI_SUCCESS && !finalised) MPI_Finalize();
   }
+
+  /// Leave MPI without MPI_Finalize: after a rank has died, OpenMPI 4.1's MPI_Finalize waits
+  /// in a fence that includes the dead rank and may never return (measured: 1 run in 6 of
+  /// mpi_rank_dies; without ULFM the standard leaves everything after a failure undefined).
+  /// mpirun --enable-recovery, which a run that survives a dead rank needs anyway, ends the
+  /// job normally when ranks exit without it.
+  void skip_finalize() { skip_finalize_ = true; }
 
   /// This process's rank in MPI_COMM_WORLD.
   int rank() const { return rank_; }
@@ -201,6 +208,7 @@ class MpiSession {
 
  private:
   bool owns_ = false;
+  bool skip_finalize_ = false;
   int rank_ = 0;
   int size_ = 1;
 };
@@ -406,6 +414,7 @@ class MpiBackend final : public Backend {
     // keeps its bytes (released on purpose: a slow rank may still read them).
     std::vector<MPI_Request> stops;
     std::vector<char> acknowledged(static_cast<std::size_t>(size_), 1);
+    peer_lost = silent_events_.empty() ? 0 : 1;  // the stop's one byte: skip MPI_Finalize (serve())
     int waiting = 0;
     for (int w = 1; w < size_; ++w) {
       Slot& s = slots_[static_cast<std::size_t>(w)];
@@ -414,7 +423,7 @@ class MpiBackend final : public Backend {
         new std::string(std::move(s.outbox));  // NOLINT: outlives the request on purpose
       }
       MPI_Request r = MPI_REQUEST_NULL;
-      if (MPI_Isend(nullptr, 0, MPI_BYTE, w, detail::mpi_tag_stop, comm_, &r) != MPI_SUCCESS) continue;
+      if (MPI_Isend(&peer_lost, 1, MPI_BYTE, w, detail::mpi_tag_stop, comm_, &r) != MPI_SUCCESS) continue;
       stops.push_back(r);
       acknowledged[static_cast<std::size_t>(w)] = 0;
       ++waiting;
@@ -440,6 +449,7 @@ class MpiBackend final : public Backend {
     }
     for (int w = 1; w < size_; ++w)
       if (!acknowledged[static_cast<std::size_t>(w)]) unacknowledged_.push_back(w);
+    if (!unacknowledged_.empty()) peer_lost = 1;
     int all = 0;
     (void)MPI_Testall(static_cast<int>(stops.size()), stops.data(), &all, MPI_STATUSES_IGNORE);
     for (MPI_Request& r : stops)
@@ -449,6 +459,10 @@ class MpiBackend final : public Backend {
   /// The worker ranks that did not acknowledge the stop within the stop wait
   /// (dead, or busy with a job: they leave serve() when it ends), ascending.
   const std::vector<int>& unacknowledged_ranks() const { return unacknowledged_; }
+
+  /// Whether a worker rank was presumed dead or did not acknowledge the stop: then this
+  /// process must skip MPI_Finalize (MpiSession::skip_finalize), as serve() tells the workers.
+  bool lost_a_rank() const { return stopped_ && peer_lost != 0; }
 
  private:
   // What a worker rank holds: a job of run `run` (-1: idle) handed out at `since`.
@@ -468,6 +482,7 @@ class MpiBackend final : public Backend {
   double longest_job_s_ = 0.0;
   std::vector<SilentRank> silent_events_;
   std::vector<int> unacknowledged_;
+  char peer_lost = 0;
   int size_ = 1;
   bool stopped_ = false;
   std::vector<std::pair<std::size_t, std::string>> failures_;
@@ -476,16 +491,20 @@ class MpiBackend final : public Backend {
 /// The loop of a worker rank (any rank but 0 of `comm`): receives a request
 /// from rank 0, runs `handler` on it, sends the result back (or a failure
 /// marker with the exception's message, if it threw or the result exceeds
-/// INT_MAX bytes), until rank 0 sends the stop tag.
+/// INT_MAX bytes), until rank 0 sends the stop tag. Returns true when rank 0
+/// lost a worker rank during the run: the process must then skip MPI_Finalize
+/// (MpiSession::skip_finalize).
 /// @throws tide::Error if MPI is not initialised, on rank 0, or on an MPI
 ///         failure or a message with an unknown tag
-inline void serve(const JobHandler& handler, MPI_Comm comm = MPI_COMM_WORLD) {
+inline bool serve(const JobHandler& handler, MPI_Comm comm = MPI_COMM_WORLD) {
   detail::mpi_require_initialised("MPI serve");
   int rank = 0;
   detail::mpi_check(MPI_Comm_rank(comm, &rank), "MPI_Comm_rank");
   TIDE_CHECK(rank != 0, tide::Error, "MPI serve: called on rank 0, which coordinates (it constructs the MpiBackend)");
-  const auto acknowledge_stop = [&] {
+  // Acknowledges the stop and says whether rank 0 lost a rank (the stop's one byte).
+  const auto acknowledge_stop = [&](const std::string& stop) {
     detail::mpi_check(MPI_Send(nullptr, 0, MPI_BYTE, 0, detail::mpi_tag_stopped, comm), "MPI_Send (stopped)");
+    return !stop.empty() && stop[0] != 0;
   };
   for (;;) {
     const MPI_Status status = detail::mpi_wait_message(0, comm);
@@ -493,7 +512,7 @@ inline void serve(const JobHandler& handler, MPI_Comm comm = MPI_COMM_WORLD) {
                "MPI serve: rank " << rank << " received tag " << status.MPI_TAG << " from rank 0; expected "
                                   << detail::mpi_tag_job << " (job) or " << detail::mpi_tag_stop << " (stop)");
     const std::string request = detail::mpi_receive(status, comm);
-    if (status.MPI_TAG == detail::mpi_tag_stop) return acknowledge_stop();
+    if (status.MPI_TAG == detail::mpi_tag_stop) return acknowledge_stop(request);
     std::string result, failure;
     bool ok = false;
     try {
@@ -510,10 +529,7 @@ inline void serve(const JobHandler& handler, MPI_Comm comm = MPI_COMM_WORLD) {
     int stop_pending = 0;
     MPI_Status stop_status;
     detail::mpi_check(MPI_Iprobe(0, detail::mpi_tag_stop, comm, &stop_pending, &stop_status), "MPI_Iprobe");
-    if (stop_pending) {
-      (void)detail::mpi_receive(stop_status, comm);
-      return acknowledge_stop();
-    }
+    if (stop_pending) return acknowledge_stop(detail::mpi_receive(stop_status, comm));
     if (ok) {
       detail::mpi_send(result, 0, detail::mpi_tag_result, comm, "result");
     } else {
