@@ -33,8 +33,7 @@ FIGURES = {
     "codesign/tower-90": ("convergence.png", "tower_shapes.png"),
     "stress-study": ("stress_study_power_curves.png", "stress_study_aep.png"),
     "pareto": ("pareto_front.png",),
-    "oloc-still": (),
-    "oloc-waves": (),
+    "oloc-waves": ("controls.png", "platform.png", "stress.png", "power.png"),
 }
 # The paper's values (Table 3, section 3.2, section 3.4) for the summary.
 PAPER = {"baseline_aep": 26.24, "tower45_aep": 29.22, "tower45_mass_t": 344.4, "blade45_aep": 29.34,
@@ -88,8 +87,6 @@ def main():
         for n in names:
             f = os.path.join(d, n)
             c.check(os.path.isfile(f) and os.path.getsize(f) > 0, f"figure {f}")
-        if folder.startswith("oloc-"):
-            c.check(os.path.isdir(d) and any(n.endswith(".png") for n in os.listdir(d)), f"trajectory figures in {d}")
 
     # Table 3: the co-design runs.
     codesign = {}

@@ -8,7 +8,7 @@
 # OUT/tables   every command's --json output, table3.md (scripts/codesign_table.py) and
 #              summary.md (scripts/check_reproduction.py)
 # OUT/figures  the co-design figures of each run, the Pareto front, the stress study, the
-#              OLOC trajectories in still water and in waves
+#              OLOC trajectories of the 12 m/s bin in waves beside still water
 # OUT/timings.tsv  each step's command, exit status and wall seconds
 #
 # Rerunning with the same OUT resumes: a co-design run whose archive exists continues it
@@ -139,10 +139,9 @@ step "oloc 12 m/s still water" "$tables/oloc_12_still.json" "$fowt" --json --des
   --out "$tables/oloc_12_still"
 step "oloc 12 m/s waves" "$tables/oloc_12_waves.json" "$fowt" --json --design "$opt45" oloc --wind 12 --waves \
   --out "$tables/oloc_12_waves"
-step "figures oloc still water" - "$python" "$root/scripts/plot_fowt.py" --trajectory "$tables/oloc_12_still/oloc_120.csv" \
-  --out "$figures/oloc-still"
-step "figures oloc waves" - "$python" "$root/scripts/plot_fowt.py" --trajectory "$tables/oloc_12_waves/oloc_120.csv" \
-  --out "$figures/oloc-waves"
+step "figures oloc still water and waves" - "$python" "$root/scripts/plot_fowt.py" \
+  --trajectory "$tables/oloc_12_still/oloc_120.csv" "$tables/oloc_12_waves/oloc_120.csv" \
+  --label "still water" "waves (Hs 6 m, Tp 10 s)" --out "$figures/oloc-waves"
 
 # The paper's future work: AEP against tower mass.
 step "pareto" "$tables/pareto.json" "$fowt" --json pareto --masses "$masses" --dir "$runs/pareto" --quiet "${pareto_flags[@]}"
