@@ -93,7 +93,7 @@ else
   quick_flags=()
   seeds=(1 2 3)
   stress_flags=()
-  masses=250,275,300,325,350,375
+  masses=250,300,350
   pareto_flags=(--max-evaluations 1000)
 fi
 
