@@ -168,4 +168,43 @@ struct LinearQuadratic {
   double known_optimum() const { return 0.5 * std::tanh(horizon); }
 };
 
+/// Hypersensitive problem (Rao & Mease, Optim. Control Appl. Meth. 21(1), 2000):
+/// min 1/2 int (x^2 + u^2) dt over [0, tf], x' = -x^3 + u, x(0) = 1.5, x(tf) = 1. For a long
+/// horizon the optimum is two boundary layers of width ~1 (they decay like e^-t) joined by
+/// x ~ 0, so a uniform mesh wastes its nodes on the middle. The optimum is then the cost of
+/// the infinite-horizon layers, from the Hamilton-Jacobi-Bellman equation in closed form:
+/// V(x0) = int_0^x0 (s sqrt(s^4 + 1) - s^3) ds leaving x0, W(xf) = int_0^xf (s sqrt(s^4 + 1) + s^3) ds
+/// arriving at xf, with int_0^x s sqrt(s^4 + 1) ds = I(x^2), I(w) = (w sqrt(w^2 + 1) + asinh w) / 4.
+/// J* = 1.3308069049430022 for x0 = 1.5, xf = 1; the finite horizon changes it by about
+/// e^-tf (below 1e-15 for tf >= 40).
+struct Hypersensitive {
+  static constexpr int nx = 1, nu = 1;
+  static constexpr bool fixed_horizon = true;
+  double tf = 10000, x0 = 1.5, xf = 1.0;
+
+  template <class T>
+  void dynamics(const Vec<T, 1>& x, const Vec<T, 1>& u, const Vec<T, 0>&, const T&, Vec<T, 1>& xdot) const {
+    xdot(0) = -x(0) * x(0) * x(0) + u(0);
+  }
+  template <class T>
+  T running_cost(const Vec<T, 1>& x, const Vec<T, 1>& u, const Vec<T, 0>&, const T&) const {
+    return 0.5 * (x(0) * x(0) + u(0) * u(0));
+  }
+  tide::ocp::Bounds<Hypersensitive> bounds() const {
+    tide::ocp::Bounds<Hypersensitive> b;
+    b.fix_initial_state(Vec<double, 1>(x0));
+    b.fix_final_state(Vec<double, 1>(xf));
+    b.fix_times(0, tf);
+    return b;
+  }
+  tide::ocp::Guess guess() const {
+    return tide::ocp::Guess::linear(tide::VectorXd::Constant(1, x0), tide::VectorXd::Constant(1, xf),
+                                    tide::VectorXd::Zero(1), tide::VectorXd::Zero(1), 0.0, tf);
+  }
+  double known_optimum() const {
+    auto I = [](double w) { return 0.25 * (w * std::sqrt(w * w + 1) + std::asinh(w)); };
+    return I(x0 * x0) - 0.25 * std::pow(x0, 4) + I(xf * xf) + 0.25 * std::pow(xf, 4);
+  }
+};
+
 }  // namespace classic
