@@ -23,6 +23,7 @@
 
 namespace {
 
+using tide::Index;
 using tide::Method;
 using tide::Mesh;
 using tide::Vec;
@@ -182,22 +183,70 @@ TEST(BrachistochroneSensitivity, StronglyActiveAngleBounds) {
     ASSERT_TRUE(sens.ok()) << sens.message();
     const auto& active = sens.nlp.active_set;
     ASSERT_GE(active.strong_bounds(), 2);
-    EXPECT_EQ(active.weak_bounds(), 0);
     EXPECT_NEAR(sens.objective[0], -s.result.objective * s.program.objective_scale() / (2 * g), 1e-9);
     double worst = 0;
     for (const auto& a : active.bounds) {
+      if (!a.strong) continue;
       const tide::nlp::VariableLabel label = tide::nlp::variable_label(s.program, a.index);
       EXPECT_EQ(label.kind, tide::nlp::VariableLabel::Kind::control) << label.text;
       EXPECT_EQ(a.side, tide::sensitivity::Side::upper) << label.text;
-      EXPECT_TRUE(a.strong) << label.text;
       EXPECT_EQ(sens.variables(a.index, 0), 0.0) << label.text;
       worst = std::max(worst, std::abs(sens.nlp.z_upper(a.index, 0) + s.result.z_upper[a.index] / (2 * g)));
     }
     EXPECT_LT(worst, 1e-8);
     std::cout << tide::transcription::to_string(c.method) << ": " << active.strong_bounds()
-              << " strongly active angle bounds, the first " << tide::nlp::variable_label(s.program, active.bounds[0].index).text
+              << " strongly and " << active.weak_bounds() << " weakly active bounds, the first " << tide::nlp::variable_label(s.program, active.bounds[0].index).text
               << ", max |dz_U/dg + z_U/(2g)| " << worst << "\n";
   }
+}
+
+// With theta >= 0 the optimal initial angle 0 is on the bound, but cos theta is stationary there:
+// the bound is weakly active (zero multiplier). Ipopt's interior point stops at a distance of
+// about sqrt(mu) with a multiplier of the same size; the bound is reported as weakly active,
+// treated as inactive, and the message says the derivatives are one-sided.
+TEST(BrachistochroneSensitivity, WeaklyActiveInitialAngle) {
+  for (const Case& c : cases()) {
+    SCOPED_TRACE(tide::transcription::to_string(c.method));
+    GravityBrachistochrone p;
+    p.theta_min = 0;
+    Program program(p, c.method, c.mesh, p.guess());
+    const tide::nlp::Result r = tide::ipopt::solve(program, tight());
+    ASSERT_TRUE(tide::nlp::converged(r.status));
+    const auto sens = tide::sensitivity::analyse(program, r);
+    ASSERT_TRUE(sens.ok()) << sens.message();
+    const Index u0 = program.layout().u(0);
+    std::cout << tide::transcription::to_string(c.method) << ": theta(0) = " << r.x[u0] << ", z_L = " << r.z_lower[u0]
+              << "; " << sens.nlp.active_set.weak_bounds() << " weakly, " << sens.nlp.active_set.strong_bounds()
+              << " strongly active bounds\n";
+    bool found = false;
+    for (const auto& a : sens.nlp.active_set.bounds)
+      if (a.index == u0) {
+        found = true;
+        EXPECT_FALSE(a.strong);
+        EXPECT_EQ(tide::nlp::variable_label(program, a.index).text.rfind("control u[0] at point 0", 0), 0u);
+      }
+    EXPECT_TRUE(found);
+    EXPECT_TRUE(tide::test::contains(sens.message(), "weakly active")) << sens.message();
+  }
+}
+
+// The prediction as a warm start: the solve at g + 0.5 from the predicted primal-dual point
+// takes fewer iterations than from the solution at g.
+TEST(BrachistochroneSensitivity, PredictionIsAWarmStart) {
+  const double g = 9.81, dg = 0.5;
+  Solved s = solve_at(g, Method::HermiteSimpson, Mesh::uniform(12));
+  const auto sens = tide::sensitivity::analyse(s.program, s.result);
+  ASSERT_TRUE(sens.ok()) << sens.message();
+  GravityBrachistochrone p;
+  p.g = g + dg;
+  Program program(p, Method::HermiteSimpson, Mesh::uniform(12), p.guess());
+  const tide::nlp::Result predicted = sens.predict_point(s.program, VectorXd::Constant(1, dg));
+  const tide::nlp::Result from_prediction = tide::ipopt::solve(program, tight(), &predicted);
+  const tide::nlp::Result from_base = tide::ipopt::solve(program, tight(), &s.result);
+  ASSERT_TRUE(tide::nlp::converged(from_prediction.status) && tide::nlp::converged(from_base.status));
+  EXPECT_LT(from_prediction.iterations, from_base.iterations);
+  std::cout << "warm start at g + " << dg << ": " << from_prediction.iterations << " iterations from the prediction, "
+            << from_base.iterations << " from the solution at g\n";
 }
 
 TEST(BrachistochroneSensitivity, BadInputIsAClearError) {

@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "support/errors.hpp"
 #include "tide/sensitivity.hpp"
 #include "tide/tide.hpp"
 
@@ -125,6 +126,21 @@ TEST(BrysonDenhamSensitivity, StateLimitDerivativeFromTheActivePathConstraints) 
               << active.weak_constraints() << " weakly active path constraints, max |dx/dl - 1| on the arc "
               << arc_error << " (" << on_arc << " nodes); rcond " << sens.nlp.rcond << "\n";
   }
+}
+
+// An rcond threshold above the KKT matrix's (Hermite-Simpson: 5.7e-12) makes it an
+// ill_conditioned_kkt status: no derivatives, the envelope dJ*/dp still given, the message
+// naming the condition number.
+TEST(BrysonDenhamSensitivity, IllConditionedKktIsAStatus) {
+  Solved s = solve(1.0 / 9.0, Method::HermiteSimpson, Mesh::uniform(36));
+  tide::sensitivity::Options options;
+  options.lu.rcond_min = 1e-8;
+  const auto sens = tide::sensitivity::analyse(s.program, s.result, {}, options);
+  EXPECT_EQ(sens.status(), tide::sensitivity::Status::ill_conditioned_kkt);
+  EXPECT_TRUE(tide::test::contains(sens.message(), "is ill-conditioned: reciprocal condition number")) << sens.message();
+  EXPECT_EQ(sens.nlp.x.size(), 0);
+  ASSERT_EQ(sens.objective.size(), 1);
+  EXPECT_NEAR(sens.objective[0], -36, 4e-4);
 }
 
 }  // namespace

@@ -5,12 +5,15 @@
 ///
 /// Layer: sensitivity (uses nlp). Ipopt's sign convention: L = f + lambda^T g - z_L^T (x - x_L)
 /// + z_U^T (x - x_U), z_L, z_U >= 0; an inequality at its upper bound has lambda >= 0, at its
-/// lower bound lambda <= 0. A bound or inequality is at its bound when its slack is at most
+/// lower bound lambda <= 0. A bound or inequality is strongly active when its slack is at most
 /// `active_tolerance` max(1, |bound|) (Ipopt relaxes bounds by 1e-8 relative, so a slack may be
-/// slightly negative); it is strongly active when its multiplier also exceeds
-/// `multiplier_tolerance` max(1, ||grad f||_inf), weakly active otherwise. A weakly active
-/// constraint makes the solution's derivative one-sided (the active set changes with the sign
-/// of the perturbation); sensitivities treat it as inactive and report it.
+/// slightly negative) and its multiplier exceeds `multiplier_tolerance` max(1, ||grad f||_inf).
+/// It is weakly active when it is not strongly active but its slack is within that tolerance or
+/// its multiplier is at least `activity_ratio` times its slack: complementarity z s = mu puts an
+/// inactive bound at z = mu / s << s, while an interior point stops at a weakly active one (zero
+/// multiplier at the optimum) at s ~ z ~ sqrt(mu), often outside the slack tolerance. A weakly
+/// active constraint makes the solution's derivative one-sided (the active set changes with
+/// the sign of the perturbation); sensitivities treat it as inactive and report it.
 #pragma once
 
 #include <algorithm>
@@ -27,6 +30,7 @@ namespace tide::sensitivity {
 struct ActiveSetOptions {
   double active_tolerance = 1e-6;      ///< slack (relative to max(1, |bound|)) of an active bound
   double multiplier_tolerance = 1e-6;  ///< multiplier (relative to max(1, ||grad f||)) of a strong one
+  double activity_ratio = 1e-3;        ///< multiplier / slack from which a bound is weakly active
 };
 
 /// Which bound of a variable or a constraint is active.
@@ -70,6 +74,13 @@ inline ActiveSet identify_active_set(const NlpBounds& b, const nlp::Result& resu
   auto near = [&](double slack, double bound) {
     return std::isfinite(bound) && slack <= options.active_tolerance * std::max(1.0, std::abs(bound));
   };
+  // Strongly active: near and a multiplier above the tolerance; weakly: otherwise near, or a
+  // multiplier comparable to the slack.
+  auto activity = [&](double slack, double bound, double multiplier) {
+    if (!std::isfinite(bound)) return 0;
+    if (near(slack, bound)) return multiplier > mult_tol ? 2 : 1;
+    return multiplier >= options.activity_ratio * slack ? 1 : 0;
+  };
   set.variable_fixed.resize(static_cast<std::size_t>(n));
   for (Index j = 0; j < n; ++j) {
     const double lo = b.x_lower[j], hi = b.x_upper[j], x = result.x[j];
@@ -78,11 +89,11 @@ inline ActiveSet identify_active_set(const NlpBounds& b, const nlp::Result& resu
     const double zl = result.z_lower.size() == n ? std::abs(result.z_lower[j]) : 0.0;
     const double zu = result.z_upper.size() == n ? std::abs(result.z_upper[j]) : 0.0;
     const double sl = x - lo, su = hi - x;
-    const bool at_lower = near(sl, lo), at_upper = near(su, hi);
-    if (at_lower && (!at_upper || zl >= zu))
-      set.bounds.push_back({j, Side::lower, zl > mult_tol, sl, zl});
-    else if (at_upper)
-      set.bounds.push_back({j, Side::upper, zu > mult_tol, su, zu});
+    const int al = activity(sl, lo, zl), au = activity(su, hi, zu);
+    if (al > 0 && (au == 0 || al > au || (al == au && zl >= zu)))
+      set.bounds.push_back({j, Side::lower, al == 2, sl, zl});
+    else if (au > 0)
+      set.bounds.push_back({j, Side::upper, au == 2, su, zu});
   }
   set.row_equality.resize(static_cast<std::size_t>(m));
   for (Index r = 0; r < m; ++r) {
@@ -91,12 +102,12 @@ inline ActiveSet identify_active_set(const NlpBounds& b, const nlp::Result& resu
     if (lo == hi) continue;
     const double lambda = result.lambda[r];
     const double sl = g[r] - lo, su = hi - g[r];
-    const bool at_lower = near(sl, lo), at_upper = near(su, hi);
-    // The sign of lambda says which side holds it (both can be near for a narrow range).
-    if (at_lower && (!at_upper || lambda <= 0))
-      set.constraints.push_back({r, Side::lower, -lambda > mult_tol, sl, std::abs(lambda)});
-    else if (at_upper)
-      set.constraints.push_back({r, Side::upper, lambda > mult_tol, su, std::abs(lambda)});
+    // The sign of lambda says which side holds it.
+    const int al = activity(sl, lo, std::max(0.0, -lambda)), au = activity(su, hi, std::max(0.0, lambda));
+    if (al > 0 && (au == 0 || al > au || (al == au && lambda <= 0)))
+      set.constraints.push_back({r, Side::lower, al == 2, sl, std::abs(lambda)});
+    else if (au > 0)
+      set.constraints.push_back({r, Side::upper, au == 2, su, std::abs(lambda)});
   }
   return set;
 }
