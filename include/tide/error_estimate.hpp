@@ -12,10 +12,10 @@
 ///   method's own state interpolant (trapezoidal: the quadratic whose slope interpolates
 ///   f linearly, Betts' representation; Hermite-Simpson: the cubic Hermite), u~ its control
 ///   interpolant. The integral of |residual| bounds the state drift anywhere in the
-///   interval, and it falls like h^(p+1) for a method of order p, which is what Betts'
-///   subdivision predicts new errors with.
-/// - Patterson-Hager-Rao (Radau; Patterson, Hager & Rao 2015, Optim. Control Appl. Meth. 36(4)): the state
-///   interpolant X~ against X^(t) = X~(t_k) + integral from t_k to t of f(X~, U~, p, t) at
+///   interval, and it falls like a power of h (h^3 trapezoidal, h^4 Hermite-Simpson), the
+///   model Betts' subdivision predicts new errors with.
+/// - Patterson-Hager-Rao (Radau; Patterson, Hager & Rao 2015, Optim. Control Appl. Meth.
+///   36(4)): the state interpolant X~ against X^(t) = X~(t_k) + integral from t_k to t of f(X~, U~, p, t) at
 ///   N_k + 1 LGR points of the interval and its end, each component divided by 1 + its
 ///   largest |X~| there, the largest taken. PHR integrate with the (N_k + 1)-point LGR
 ///   rule; tide integrates each gap between those points with a Gauss rule of N_k + 8
