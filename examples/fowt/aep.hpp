@@ -65,7 +65,8 @@ inline nlohmann::json bin_to_json(const BinResult& b) {
           {"max_stress_pa", b.max_stress_pa}, {"max_pitch_deg", b.max_pitch_deg},
           {"max_rotor_speed_radps", b.max_rotor_speed},
           {"max_generator_power_w", b.max_generator_power_w},
-          {"stress_refinements", b.stress_refinements}};
+          {"stress_refinements", b.stress_refinements},
+          {"error_estimate", b.error_estimate}};  // NaN (none) is written as null
 }
 
 /// Status from its name (inverse of tide::nlp::to_string).
@@ -90,6 +91,7 @@ inline BinResult bin_from_json(const nlohmann::json& j) {
   b.max_rotor_speed = j.at("max_rotor_speed_radps");
   b.max_generator_power_w = j.at("max_generator_power_w");
   b.stress_refinements = j.value("stress_refinements", 0);
+  if (const auto e = j.find("error_estimate"); e != j.end() && e->is_number()) b.error_estimate = *e;
   return b;
 }
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -59,6 +60,8 @@ struct BinResult {
   double max_rotor_speed = 0;  ///< [rad/s]
   double max_generator_power_w = 0;
   int stress_refinements = 0;  ///< stations added to the constraints after a solve (solve_oloc_for)
+  /// Largest relative interval error of the solution (tide::ErrorEstimate::max; NaN: none).
+  double error_estimate = std::numeric_limits<double>::quiet_NaN();
   bool converged() const { return tide::nlp::converged(status); }
 };
 
@@ -212,6 +215,7 @@ inline OlocSolution solve_oloc_for(const FowtPlant& plant, double nominal_wind,
   r.hub_wind_mps = nominal_wind * shear_factor(design.tower.length);
   r.status = out.ocp.nlp.status;
   r.message = out.ocp.nlp.message;
+  r.error_estimate = out.ocp.error.max;
   r.p_out_w = -out.ocp.objective;
   if (out.ocp.solution.times().size() > 0) summarise(*out.problem, out.ocp.solution, r);
   return out;
