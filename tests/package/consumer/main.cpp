@@ -1,6 +1,9 @@
 // Solves the minimum-time double integrator with the installed tide and
 // checks the known optimum tf* = 2 (exit code 0 on success).
 #include <tide/tide.hpp>
+#ifdef CONSUMER_WITH_SUITESPARSE
+#include <tide/sensitivity.hpp>
+#endif
 
 #include <cmath>
 #include <iostream>
@@ -36,5 +39,13 @@ int main() {
   const auto result = tide::solve(DoubleIntegrator{}, tide::Method::HermiteSimpson,
                                   tide::Mesh::uniform(20), guess);
   std::cout << "tf = " << result.objective << " (" << tide::nlp::to_string(result.nlp.status) << ")\n";
-  return result.converged() && std::abs(result.objective - 2.0) < 1e-6 ? 0 : 1;
+  bool ok = result.converged() && std::abs(result.objective - 2.0) < 1e-6;
+#ifdef CONSUMER_WITH_SUITESPARSE
+  tide::nlp::TranscribedNlp<DoubleIntegrator> program(DoubleIntegrator{}, tide::Method::HermiteSimpson,
+                                                      tide::Mesh::uniform(20), guess);
+  const tide::Diagnosis diagnosis = tide::diagnose(program);
+  std::cout << diagnosis.report();
+  ok = ok && diagnosis.full_rank();
+#endif
+  return ok ? 0 : 1;
 }
