@@ -67,6 +67,7 @@
 #include <deque>
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <thread>
 #include <utility>
@@ -148,6 +149,39 @@ inline std::string mpi_receive(const MPI_Status& status, MPI_Comm comm) {
   mpi_check(MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, comm, MPI_STATUS_IGNORE),
             "MPI_Recv");
   return bytes;
+}
+
+/// Receives the message that `status` announced, polling until `deadline`: a sender that
+/// dies while its message is being copied (shared memory reads it straight from the sender)
+/// would leave a blocking MPI_Recv waiting forever. False if it did not complete in time; the
+/// request is then cancelled and its buffer abandoned on purpose (MPI may still write to it).
+inline bool mpi_receive_until(const MPI_Status& status, MPI_Comm comm,
+                              std::chrono::steady_clock::time_point deadline, std::string& out) {
+  int count = 0;
+  mpi_check(MPI_Get_count(&status, MPI_BYTE, &count), "MPI_Get_count");
+  TIDE_CHECK(count != MPI_UNDEFINED && count >= 0, tide::Error,
+             "MPI backend: a message from rank " << status.MPI_SOURCE << " has no byte count");
+  auto bytes = std::make_unique<std::string>(static_cast<std::size_t>(count), '\0');
+  MPI_Request request = MPI_REQUEST_NULL;
+  mpi_check(MPI_Irecv(bytes->data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, comm, &request),
+            "MPI_Irecv");
+  auto pause = std::chrono::microseconds(20);
+  for (;;) {
+    int done = 0;
+    mpi_check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+    if (done) {
+      out = std::move(*bytes);
+      return true;
+    }
+    if (std::chrono::steady_clock::now() >= deadline) {
+      (void)MPI_Cancel(&request);
+      (void)MPI_Request_free(&request);
+      (void)bytes.release();  // NOLINT: MPI may still write into it
+      return false;
+    }
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds(1000));
+  }
 }
 
 inline void mpi_send(const std::string& bytes, int dest, int tag, MPI_Comm comm, const char* what) {
@@ -356,8 +390,22 @@ class MpiBackend final : public Backend {
                  "MPI backend: a message with tag " << tag << " from rank " << worker << "; expected "
                                                     << detail::mpi_tag_result << " (result) or "
                                                     << detail::mpi_tag_failed << " (failed job)");
-      std::string bytes = detail::mpi_receive(status, comm_);
+      std::string bytes;
       Slot& slot = slots_[static_cast<std::size_t>(worker)];
+      if (!detail::mpi_receive_until(status, comm_, clock::now() + timeout, bytes)) {
+        // The rank died while its result was being copied: as a silent rank, its job re-runs.
+        slot.silent = true;
+        if (slot.run == run_ && !finished[slot.job]) queue.push_front(slot.job);
+        silent_events_.push_back({worker, std::chrono::duration<double>(clock::now() - slot.since).count()});
+        std::cerr << "MPI backend: rank " << worker << " has not returned its job (its result stopped arriving "
+                  << "after " << static_cast<long>(silent_events_.back().seconds)
+                  << " s); presumed dead, its job goes to another rank\n";
+        hand_out_to_idle();
+        TIDE_CHECK(error || live_busy() || open == 0, tide::Error,
+                   "MPI backend: every worker rank has stopped answering; the ranks died or hang. Results "
+                   "received so far are kept");
+        continue;
+      }
       detail::mpi_check(MPI_Wait(&slot.send, MPI_STATUS_IGNORE), "MPI_Wait");  // it has the request
       const Slot was{slot.run, slot.job, slot.since, slot.silent, {}, MPI_REQUEST_NULL};
       slot = Slot{};  // idle, and answering again if it was silent
@@ -434,13 +482,8 @@ class MpiBackend final : public Backend {
                                                                  std::chrono::duration<double>(fault_.stop_wait_s));
     MPI_Status status;
     while (waiting > 0 && detail::mpi_wait_message_until(MPI_ANY_SOURCE, comm_, deadline, status)) {
-      char sink = 0;
-      int count = 0;
-      if (MPI_Get_count(&status, MPI_BYTE, &count) != MPI_SUCCESS || count < 0) count = 0;
-      std::string bytes(static_cast<std::size_t>(count), '\0');
-      if (MPI_Recv(count > 0 ? bytes.data() : &sink, count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, comm_,
-                   MPI_STATUS_IGNORE) != MPI_SUCCESS)
-        break;
+      std::string bytes;
+      if (!detail::mpi_receive_until(status, comm_, deadline, bytes)) break;  // a rank died mid-message
       const auto w = static_cast<std::size_t>(status.MPI_SOURCE);
       if (status.MPI_TAG == detail::mpi_tag_stopped && w < acknowledged.size() && !acknowledged[w]) {
         acknowledged[w] = 1;

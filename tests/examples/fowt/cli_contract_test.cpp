@@ -319,7 +319,7 @@ TEST(ClassicContract, BadOptionsAreOneLineAndExitTwo) {
   struct Case {
     std::string args, needle;
   };
-  const Case cases[] = {{"--bogus", "--bogus"},           {"--intervals 1000000", "1 to 2000"},
+  const Case cases[] = {{"--bogus", "--bogus"},           {"--intervals 1000000", "at most 2000000"},
                         {"--nodes 21", "1 to 20"},         {"--intervals 0", "--intervals"},
                         {"--tol nan", "--tol"},            {"--method sideways", "sideways"},
                         {"--intervals 2147483647 --nodes 20", "2147483647"}};
