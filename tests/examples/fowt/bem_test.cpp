@@ -11,6 +11,7 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <tide/ad/ad.hpp>
 #include <vector>
@@ -37,8 +38,11 @@ struct RoscoTable {
 };
 
 RoscoTable read_rosco() {
-  std::ifstream in(std::string(TIDE_SHARED_DATA_DIR) + "/nrel5mw/rosco/Cp_Ct_Cq.NREL5MW.txt");
-  EXPECT_TRUE(in.good());
+  const std::string path = std::string(TIDE_SHARED_DATA_DIR) + "/nrel5mw/rosco/Cp_Ct_Cq.NREL5MW.txt";
+  std::ifstream in(path);
+  // A missing or short table fails the test with its path (gtest reports the exception)
+  // instead of indexing rows that are not there.
+  if (!in.good()) throw std::runtime_error("ROSCO table not readable: " + path);
   std::vector<std::vector<double>> rows;
   std::string line;
   while (std::getline(in, line)) {
@@ -50,7 +54,8 @@ RoscoTable read_rosco() {
     if (!r.empty()) rows.push_back(r);
   }
   RoscoTable t;
-  EXPECT_EQ(rows.size(), 3u + 3u * 26u);
+  if (rows.size() != 3u + 3u * 26u)
+    throw std::runtime_error("ROSCO table " + path + ": " + std::to_string(rows.size()) + " rows; expected 81");
   t.pitch_deg = rows[0];
   t.tsr = rows[1];
   for (int k = 0; k < 3; ++k) {
