@@ -462,7 +462,7 @@ class MpiBackend final : public Backend {
     // keeps its bytes (released on purpose: a slow rank may still read them).
     std::vector<MPI_Request> stops;
     std::vector<char> acknowledged(static_cast<std::size_t>(size_), 1);
-    peer_lost = silent_events_.empty() ? 0 : 1;  // the stop's one byte: skip MPI_Finalize (serve())
+    peer_lost_ = silent_events_.empty() ? 0 : 1;  // the stop's one byte: skip MPI_Finalize (serve())
     int waiting = 0;
     for (int w = 1; w < size_; ++w) {
       Slot& s = slots_[static_cast<std::size_t>(w)];
@@ -471,7 +471,7 @@ class MpiBackend final : public Backend {
         new std::string(std::move(s.outbox));  // NOLINT: outlives the request on purpose
       }
       MPI_Request r = MPI_REQUEST_NULL;
-      if (MPI_Isend(&peer_lost, 1, MPI_BYTE, w, detail::mpi_tag_stop, comm_, &r) != MPI_SUCCESS) continue;
+      if (MPI_Isend(&peer_lost_, 1, MPI_BYTE, w, detail::mpi_tag_stop, comm_, &r) != MPI_SUCCESS) continue;
       stops.push_back(r);
       acknowledged[static_cast<std::size_t>(w)] = 0;
       ++waiting;
@@ -492,7 +492,9 @@ class MpiBackend final : public Backend {
     }
     for (int w = 1; w < size_; ++w)
       if (!acknowledged[static_cast<std::size_t>(w)]) unacknowledged_.push_back(w);
-    if (!unacknowledged_.empty()) peer_lost = 1;
+    // Known gap: a rank that died unnoticed after its last job was not known to be lost when
+    // the stops went out, so the live workers were told to finalize and may wait for it there.
+    if (!unacknowledged_.empty()) peer_lost_ = 1;
     int all = 0;
     (void)MPI_Testall(static_cast<int>(stops.size()), stops.data(), &all, MPI_STATUSES_IGNORE);
     for (MPI_Request& r : stops)
@@ -505,7 +507,7 @@ class MpiBackend final : public Backend {
 
   /// Whether a worker rank was presumed dead or did not acknowledge the stop: then this
   /// process must skip MPI_Finalize (MpiSession::skip_finalize), as serve() tells the workers.
-  bool lost_a_rank() const { return stopped_ && peer_lost != 0; }
+  bool lost_a_rank() const { return stopped_ && peer_lost_ != 0; }
 
  private:
   // What a worker rank holds: a job of run `run` (-1: idle) handed out at `since`.
@@ -525,7 +527,7 @@ class MpiBackend final : public Backend {
   double longest_job_s_ = 0.0;
   std::vector<SilentRank> silent_events_;
   std::vector<int> unacknowledged_;
-  char peer_lost = 0;
+  char peer_lost_ = 0;
   int size_ = 1;
   bool stopped_ = false;
   std::vector<std::pair<std::size_t, std::string>> failures_;
