@@ -33,7 +33,7 @@ inline DecayDof parse_decay_dof(const std::string& name) {
   return DecayDof::Surge;
 }
 
-inline const char* to_string(DecayDof d) {
+inline std::string to_string(DecayDof d) {
   switch (d) {
     case DecayDof::Surge: return "surge";
     case DecayDof::Heave: return "heave";

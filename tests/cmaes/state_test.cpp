@@ -199,7 +199,7 @@ TEST(CmaesState, TerminationCriteriaAreNamedInTheResult) {
   EXPECT_EQ(r.termination, Termination::TolFun);
   o.tol_fun = 0.0;  // sphere converges until the steps are tiny
   r = minimize([](const Eigen::VectorXd& x) { return x.squaredNorm(); }, o);
-  EXPECT_THAT(std::string(to_string(r.termination)), ::testing::AnyOf("tolx", "noeffectcoord", "noeffectaxis"));
+  EXPECT_THAT(to_string(r.termination), ::testing::AnyOf("tolx", "noeffectcoord", "noeffectaxis"));
   EXPECT_LT(r.f, 1e-20);
 }
 

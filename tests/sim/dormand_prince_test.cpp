@@ -438,7 +438,7 @@ TEST(DormandPrince, MaxStepsReachedReturnsStatus) {
   EXPECT_EQ(tr.steps + tr.rejected_steps, 5);
   EXPECT_LT(tr.t_end(), 100.0);
   EXPECT_NO_THROW((void)tr(tr.t_end()));
-  EXPECT_STREQ(to_string(tr.status), "MaxStepsReached");
+  EXPECT_EQ(to_string(tr.status), "MaxStepsReached");
 }
 
 TEST(DormandPrince, BadOptionsAndInputsThrowNamedErrors) {

@@ -115,7 +115,7 @@ enum class Termination {
 };
 
 /// Name of a termination reason, as pycma spells it where it has one.
-inline std::string_view to_string(Termination t) {
+inline std::string to_string(Termination t) {
   switch (t) {
     case Termination::None: return "none";
     case Termination::TargetValue: return "ftarget";

@@ -261,7 +261,7 @@ class NestedRun {
     }
     r.evaluations = res.evaluations;
     r.generations = res.generations;
-    r.termination = std::string(cmaes::to_string(res.termination));
+    r.termination = cmaes::to_string(res.termination);
     r.cache_hits = cache_hits_;
     r.solves = solves_;
     r.infeasible = static_cast<std::int64_t>(archive_.designs(design_infeasible).size());

@@ -37,7 +37,7 @@ enum class SimulationStatus {
 };
 
 /// Name of a status, e.g. "StepSizeUnderflow".
-inline const char* to_string(SimulationStatus status) {
+inline std::string to_string(SimulationStatus status) {
   switch (status) {
     case SimulationStatus::Success:
       return "Success";
