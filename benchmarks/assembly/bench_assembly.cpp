@@ -649,14 +649,14 @@ void bench_eval_unguarded(benchmark::State& state, Method m, int nodes, Impl imp
         state.counters["hess_colours"] = c.nlp.hessian_colours();
         state.counters["hess_taped_width"] = c.nlp.hessian_taped_width();
         state.counters["hess_taped"] =
-            c.nlp.node_hessian() == tide::nlp::NodeHessian::forward_over_reverse ? 1 : 0;
+            c.nlp.node_hessian() == tide::nlp::NodeHessian::ForwardOverReverse ? 1 : 0;
       }
       return;
     case Impl::TideSymDual2:
     case Impl::TideTaped: {
       const auto chosen = c.nlp.node_hessian();
-      c.nlp.set_node_hessian(impl == Impl::TideTaped ? tide::nlp::NodeHessian::forward_over_reverse
-                                                     : tide::nlp::NodeHessian::symmetric_dual);
+      c.nlp.set_node_hessian(impl == Impl::TideTaped ? tide::nlp::NodeHessian::ForwardOverReverse
+                                                     : tide::nlp::NodeHessian::SymmetricDual);
       c.nlp.hessian_values(c.x, c.sigma, c.lambda, c.hess);
       const double err = relative_error(c.hess, c.ref_hess);
       if (err > 1e-12) {

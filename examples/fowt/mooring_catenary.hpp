@@ -32,6 +32,7 @@
 #include <array>
 #include <cmath>
 #include <tide/ad/ad.hpp>
+#include <tide/ad/scalar_traits.hpp>
 #include <tide/core/error.hpp>
 #include <type_traits>
 #include <utility>
@@ -136,19 +137,12 @@ inline CatenaryRegime physical_regime(double V, const MooringLine& line) {
 }
 
 /// Number of Newton steps on the T-valued residual that make the derivatives carried by T
-/// exact: 0 for double, 1 for a first-order dual over double (member `a` of arithmetic type),
-/// 2 otherwise (nested duals, sparsity scalars; two steps are exact to second order).
+/// exact: its derivative order (tide::ad::ScalarTraits): 0 for double, 1 for first-order duals
+/// (over double or Pack4), 2 for nested duals, SymDual2, Taped and sparsity scalars (two steps
+/// are exact to second order).
 template <class T>
 constexpr int implicit_lift_steps() {
-  if constexpr (std::is_arithmetic_v<T>) {
-    return 0;
-  } else if constexpr (requires(const T& t) {
-                         requires std::is_arithmetic_v<std::remove_cvref_t<decltype(t.a)>>;
-                       }) {
-    return 1;
-  } else {
-    return 2;
-  }
+  return tide::ad::derivative_order_v<T>;
 }
 
 /// Lifts a converged double root (x0, y0) of the residual r(x, y; params) to the scalar T by

@@ -16,9 +16,9 @@
 /// @endcode
 #pragma once
 
-#include <tide/cmaes/bounds.hpp>
-#include <tide/cmaes/minimize.hpp>
-#include <tide/cmaes/optimizer.hpp>
-#include <tide/cmaes/options.hpp>
-#include <tide/cmaes/random.hpp>
-#include <tide/cmaes/state_text.hpp>
+#include "tide/cmaes/bounds.hpp"
+#include "tide/cmaes/minimize.hpp"
+#include "tide/cmaes/optimizer.hpp"
+#include "tide/cmaes/options.hpp"
+#include "tide/cmaes/random.hpp"
+#include "tide/cmaes/state_text.hpp"

@@ -4,12 +4,12 @@
 /// Link tide::codesign (and tide::mpi for the MPI backend). docs/codesign.md.
 #pragma once
 
-#include <tide/codesign/archive.hpp>
-#include <tide/codesign/backend.hpp>
-#include <tide/codesign/launch.hpp>
-#include <tide/codesign/nested.hpp>
-#include <tide/codesign/process_pool.hpp>
-#include <tide/codesign/progress.hpp>
-#include <tide/codesign/study.hpp>
-#include <tide/codesign/warm_start.hpp>
-#include <tide/codesign/wire.hpp>
+#include "tide/codesign/archive.hpp"
+#include "tide/codesign/backend.hpp"
+#include "tide/codesign/launch.hpp"
+#include "tide/codesign/nested.hpp"
+#include "tide/codesign/process_pool.hpp"
+#include "tide/codesign/progress.hpp"
+#include "tide/codesign/study.hpp"
+#include "tide/codesign/warm_start.hpp"
+#include "tide/codesign/wire.hpp"

@@ -147,7 +147,7 @@ TEST(SymDual2, EveryFunctionEqualsNestedDual2) {
     SCOPED_TRACE(c.name);
     const S3 s = c.sym(seeds<S3>());
     const N3 n = c.nested(seeds<N3>());
-    EXPECT_TRUE(tide::test::is_near(s.val, n.a.a, kRoundoff, kRoundoff));
+    EXPECT_TRUE(tide::test::is_near(s.a, n.a.a, kRoundoff, kRoundoff));
     for (int i = 0; i < 3; ++i) {
       EXPECT_TRUE(tide::test::is_near(s.grad[i], n.v[i].a, kRoundoff, kRoundoff)) << "grad " << i;
       for (int j = 0; j < 3; ++j)
@@ -174,7 +174,7 @@ TEST(SymDual2, EveryFunctionMatchesFiniteDifferences) {
       for (int i = 0; i < 3; ++i) g(i) = r.v[i];
       return g;
     };
-    EXPECT_DOUBLE_EQ(s.val, c.plain(kZ0));
+    EXPECT_DOUBLE_EQ(s.a, c.plain(kZ0));
     const auto fd_grad = tide::test::central_gradient(plain, z0);
     const auto fd_hess = tide::test::central_jacobian(gradient, z0);
     Eigen::VectorXd g(3);
@@ -190,17 +190,17 @@ TEST(SymDual2, EveryFunctionMatchesFiniteDifferences) {
 
 TEST(SymDual2, SeedsConstantsAndDefaults) {
   const S3 x(2.5, 1);
-  EXPECT_EQ(x.val, 2.5);
+  EXPECT_EQ(x.a, 2.5);
   EXPECT_EQ(x.grad[0], 0.0);
   EXPECT_EQ(x.grad[1], 1.0);
   EXPECT_EQ(x.grad[2], 0.0);
   for (double h : x.hess) EXPECT_EQ(h, 0.0);
   const S3 zero{};
-  EXPECT_EQ(zero.val, 0.0);
+  EXPECT_EQ(zero.a, 0.0);
   for (double g : zero.grad) EXPECT_EQ(g, 0.0);
   for (double h : zero.hess) EXPECT_EQ(h, 0.0);
   const S3 c = 3;  // implicit from an integer
-  EXPECT_EQ(c.val, 3.0);
+  EXPECT_EQ(c.a, 3.0);
   EXPECT_EQ(tide::ad::value(c), 3.0);
   EXPECT_THROW(S3(1.0, 3), tide::BoundsError);
   EXPECT_THROW(S3(1.0, -1), tide::BoundsError);
@@ -247,16 +247,16 @@ TEST(SymDual2, SingularPointsKeepIndependentDirectionsZero) {
   EXPECT_TRUE(isnan(t));
   // pow special cases (Ceres): 0^y with y > 0 is the constant 0; 0^1 is x; p = 0 gives 1.
   const S3 q = pow(0.0, x1);
-  EXPECT_EQ(q.val, 0.0);
+  EXPECT_EQ(q.a, 0.0);
   for (double g : q.grad) EXPECT_EQ(g, 0.0);
   const S3 q1 = pow(x0, S3(1.0));
   EXPECT_EQ(q1.grad[0], 1.0);
   const S3 q0 = pow(x1, 0);
-  EXPECT_EQ(q0.val, 1.0);
+  EXPECT_EQ(q0.a, 1.0);
   for (double g : q0.grad) EXPECT_EQ(g, 0.0);
   // Negative base, varying integer exponent: NaN along the exponent's directions only.
   const S3 qn = pow(S3(-2.0, 0), S3(3.0, 1));
-  EXPECT_DOUBLE_EQ(qn.val, -8.0);
+  EXPECT_DOUBLE_EQ(qn.a, -8.0);
   EXPECT_DOUBLE_EQ(qn.grad[0], 12.0);
   EXPECT_TRUE(std::isnan(qn.grad[1]));
   EXPECT_DOUBLE_EQ(qn.hessian(0, 0), -12.0);
@@ -280,8 +280,8 @@ TEST(SymDual2, ComposeEqualsWideEvaluationAndDual2) {
   const auto composed = tide::ad::compose<3>(submodel, ys);
   const auto nested = tide::ad::compose<3>(submodel, compose_inner(zn));
   for (int k = 0; k < 2; ++k) {
-    EXPECT_NEAR(composed[k].val, wide[k].val, kRoundoff);
-    EXPECT_NEAR(composed[k].val, nested[k].a.a, kRoundoff);
+    EXPECT_NEAR(composed[k].a, wide[k].a, kRoundoff);
+    EXPECT_NEAR(composed[k].a, nested[k].a.a, kRoundoff);
     for (int a = 0; a < 5; ++a) {
       EXPECT_NEAR(composed[k].grad[a], wide[k].grad[a], kRoundoff);
       EXPECT_NEAR(composed[k].grad[a], nested[k].v[a].a, kRoundoff);
@@ -316,7 +316,7 @@ TEST(SymDual2, WorksInEigenExpressions) {
       EXPECT_NEAR(d.hessian(i, j), dn.v[i].v[j], kRoundoff);
     }
   const V3 zero = V3::Zero();
-  EXPECT_EQ(zero(2).val, 0.0);
+  EXPECT_EQ(zero(2).a, 0.0);
   EXPECT_EQ(zero(2).hess[5], 0.0);
 }
 

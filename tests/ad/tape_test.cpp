@@ -44,7 +44,7 @@ void expect_matches_symdual2(const std::string& name, const F& f) {
   std::array<Taped<3>, 3> zt;
   for (int i = 0; i < 3; ++i) zt[i] = tape.input(kZ0[i], i);
   const Taped<3> y = f(zt);
-  EXPECT_NEAR(value(y), ref.val, kRoundoff * (1 + std::abs(ref.val)));
+  EXPECT_NEAR(value(y), ref.a, kRoundoff * (1 + std::abs(ref.a)));
   ASSERT_GE(y.id, 0) << "the result depends on the inputs";
   tape.reverse(y.id, y.scale);
   double scale = 1;

@@ -77,7 +77,7 @@ void check_compression(const P& problem, Method method, const Mesh& mesh) {
   EXPECT_LE(nlp.hessian_colours(), std::max(nlp.hessian_inputs(), 1));
   std::vector<double> reference;
   for (const auto node_hessian :
-       {tide::nlp::NodeHessian::symmetric_dual, tide::nlp::NodeHessian::forward_over_reverse}) {
+       {tide::nlp::NodeHessian::SymmetricDual, tide::nlp::NodeHessian::ForwardOverReverse}) {
     nlp.set_node_hessian(node_hessian);
     EXPECT_EQ(nlp.node_hessian(), node_hessian);
     std::fill(h0.begin(), h0.end(), 0.0);

@@ -47,8 +47,8 @@ void run_battery(const P& problem, Method method, const Mesh& mesh) {
 
   // Both node Hessian methods (SymDual2 and forward-over-reverse) against the same oracle.
   for (const auto node_hessian :
-       {tide::nlp::NodeHessian::symmetric_dual, tide::nlp::NodeHessian::forward_over_reverse}) {
-    SCOPED_TRACE(node_hessian == tide::nlp::NodeHessian::symmetric_dual ? "SymDual2" : "Taped");
+       {tide::nlp::NodeHessian::SymmetricDual, tide::nlp::NodeHessian::ForwardOverReverse}) {
+    SCOPED_TRACE(node_hessian == tide::nlp::NodeHessian::SymmetricDual ? "SymDual2" : "Taped");
     nlp.set_node_hessian(node_hessian);
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -86,7 +86,7 @@ TEST(DerivativeBattery, QuadrotorChoosesForwardOverReverse) {
   const bench::Quadrotor q;
   tide::nlp::TranscribedNlp<bench::Quadrotor> nlp(q, Method::Radau, Mesh::uniform(2), q.guess());
   EXPECT_EQ(nlp.hessian_inputs(), 13);
-  EXPECT_EQ(nlp.node_hessian(), tide::nlp::NodeHessian::forward_over_reverse);
+  EXPECT_EQ(nlp.node_hessian(), tide::nlp::NodeHessian::ForwardOverReverse);
   EXPECT_LT(nlp.hessian_colours(), nlp.hessian_inputs());  // the star colouring compresses
   run_all_methods(q);
 }

@@ -81,14 +81,14 @@ auto compose(const F& f, const std::array<T, M>& y) {
     constexpr int N = T::width;
     using Local = SymDual2<M>;
     std::array<Local, M> yl;
-    for (int i = 0; i < M; ++i) yl[i] = Local(y[i].val, i);
+    for (int i = 0; i < M; ++i) yl[i] = Local(y[i].a, i);
     const auto out = f(yl);
     constexpr int K = static_cast<int>(std::tuple_size_v<std::decay_t<decltype(out)>>);
     std::array<T, K> r;
     for (int k = 0; k < K; ++k) {
       const Local& o = out[k];
       T& rk = r[k];
-      rk.val = o.val;
+      rk.a = o.a;
       for (int b = 0; b < N; ++b) {
         double s = 0;
         for (int i = 0; i < M; ++i) s += o.grad[i] * y[i].grad[b];

@@ -18,14 +18,15 @@
 #pragma once
 
 #include <array>
+#include <compare>
 #include <cstddef>
 #include <sstream>
 #include <type_traits>
 #include <utility>
 
-#include <tide/ad/chunks.hpp>
-#include <tide/ad/pack.hpp>
-#include <tide/core/error.hpp>
+#include "tide/ad/chunks.hpp"
+#include "tide/ad/pack.hpp"
+#include "tide/core/error.hpp"
 
 namespace tide::ad {
 
@@ -320,28 +321,14 @@ struct Dual {
   }
   friend constexpr Dual operator/(const T& s, const Dual& x) { return scalar_div(s, x); }
 
-  // ---- comparisons: values only ---------------------------------------------------------
+  // ---- comparisons: values only (== and <=> also give !=, <, <=, >, >= in both orders) ----
+  // With T = Pack4, `<=>` gives a PackOrdering, whose comparisons with 0 are Pack4's lane by
+  // lane ones: a branch is taken when all four lanes agree (PackMask).
 
   friend constexpr bool operator==(const Dual& x, const Dual& y) { return x.a == y.a; }
-  friend constexpr bool operator!=(const Dual& x, const Dual& y) { return x.a != y.a; }
-  friend constexpr bool operator<(const Dual& x, const Dual& y) { return x.a < y.a; }
-  friend constexpr bool operator<=(const Dual& x, const Dual& y) { return x.a <= y.a; }
-  friend constexpr bool operator>(const Dual& x, const Dual& y) { return x.a > y.a; }
-  friend constexpr bool operator>=(const Dual& x, const Dual& y) { return x.a >= y.a; }
-
+  friend constexpr auto operator<=>(const Dual& x, const Dual& y) { return x.a <=> y.a; }
   friend constexpr bool operator==(const Dual& x, const T& s) { return x.a == s; }
-  friend constexpr bool operator!=(const Dual& x, const T& s) { return x.a != s; }
-  friend constexpr bool operator<(const Dual& x, const T& s) { return x.a < s; }
-  friend constexpr bool operator<=(const Dual& x, const T& s) { return x.a <= s; }
-  friend constexpr bool operator>(const Dual& x, const T& s) { return x.a > s; }
-  friend constexpr bool operator>=(const Dual& x, const T& s) { return x.a >= s; }
-  friend constexpr bool operator==(const T& s, const Dual& x) { return s == x.a; }
-  friend constexpr bool operator!=(const T& s, const Dual& x) { return s != x.a; }
-  friend constexpr bool operator<(const T& s, const Dual& x) { return s < x.a; }
-  friend constexpr bool operator<=(const T& s, const Dual& x) { return s <= x.a; }
-  friend constexpr bool operator>(const T& s, const Dual& x) { return s > x.a; }
-  friend constexpr bool operator>=(const T& s, const Dual& x) { return s >= x.a; }
-
+  friend constexpr auto operator<=>(const Dual& x, const T& s) { return x.a <=> s; }
   template <class S>
     requires std::is_arithmetic_v<S>
   friend constexpr bool operator==(const Dual& x, S s) {
@@ -349,58 +336,8 @@ struct Dual {
   }
   template <class S>
     requires std::is_arithmetic_v<S>
-  friend constexpr bool operator!=(const Dual& x, S s) {
-    return x.a != static_cast<T>(s);
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend constexpr bool operator<(const Dual& x, S s) {
-    return x.a < static_cast<T>(s);
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend constexpr bool operator<=(const Dual& x, S s) {
-    return x.a <= static_cast<T>(s);
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend constexpr bool operator>(const Dual& x, S s) {
-    return x.a > static_cast<T>(s);
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend constexpr bool operator>=(const Dual& x, S s) {
-    return x.a >= static_cast<T>(s);
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend constexpr bool operator==(S s, const Dual& x) {
-    return static_cast<T>(s) == x.a;
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend constexpr bool operator!=(S s, const Dual& x) {
-    return static_cast<T>(s) != x.a;
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend constexpr bool operator<(S s, const Dual& x) {
-    return static_cast<T>(s) < x.a;
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend constexpr bool operator<=(S s, const Dual& x) {
-    return static_cast<T>(s) <= x.a;
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend constexpr bool operator>(S s, const Dual& x) {
-    return static_cast<T>(s) > x.a;
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend constexpr bool operator>=(S s, const Dual& x) {
-    return static_cast<T>(s) >= x.a;
+  friend constexpr auto operator<=>(const Dual& x, S s) {
+    return x.a <=> static_cast<T>(s);
   }
 
  private:
@@ -437,6 +374,11 @@ struct Dual {
 /// Nested dual of width N: value, gradient and exact Hessian of a function of N inputs in
 /// one evaluation. Seed input i as `Dual2<N>(Dual<double, N>(x_i, i), i)`; then for the
 /// result y: `value(y)`, gradient `y.v[i].a` (also `y.a.v[i]`), Hessian `y.v[i].v[j]`.
+///
+/// The solver does not use it (node Hessians take SymDual2 or Taped, half the work or less).
+/// It stays here because it is nesting, which Dual supports anyway, given a name: the
+/// independent oracle that SymDual2, Taped and compose() are tested against, and a second-order
+/// scalar that model code (the FOWT BEM and catenary lifts) is tested with.
 template <int N>
 using Dual2 = Dual<Dual<double, N>, N>;
 

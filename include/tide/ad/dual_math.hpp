@@ -31,7 +31,7 @@
 #include <limits>
 #include <numbers>
 
-#include <tide/ad/dual.hpp>
+#include "tide/ad/dual.hpp"
 
 namespace tide::ad {
 

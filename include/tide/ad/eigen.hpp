@@ -19,11 +19,11 @@
 
 #include <Eigen/Core>
 
-#include <tide/ad/dual.hpp>
-#include <tide/ad/dual_math.hpp>
-#include <tide/ad/sparsity.hpp>
-#include <tide/ad/sym_dual2.hpp>
-#include <tide/ad/tape.hpp>
+#include "tide/ad/dual.hpp"
+#include "tide/ad/dual_math.hpp"
+#include "tide/ad/sparsity.hpp"
+#include "tide/ad/sym_dual2.hpp"
+#include "tide/ad/tape.hpp"
 
 namespace Eigen {
 
@@ -80,14 +80,14 @@ struct NumTraits<tide::ad::SparsityScalar<N>> : tide_detail::DoubleLikeNumTraits
 };
 
 /// Numeric traits of the symmetric second-order scalar: real, signed, not an integer.
-/// RequireInitialization = 0: like double, Eigen may leave its entries uninitialised.
+/// RequireInitialization = 1: its entries start at zero, as those of every scalar of tide.
 template <int N>
 struct NumTraits<tide::ad::SymDual2<N>> : tide_detail::DoubleLikeNumTraits<tide::ad::SymDual2<N>> {
   enum {
     IsComplex = 0,
     IsInteger = 0,
     IsSigned = 1,
-    RequireInitialization = 0,
+    RequireInitialization = 1,
     ReadCost = 1 + N + N * (N + 1) / 2,
     AddCost = 1 + N + N * (N + 1) / 2,
     MulCost = 4 * (1 + N + N * (N + 1) / 2)

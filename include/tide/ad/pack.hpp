@@ -19,7 +19,7 @@
 #include <sstream>
 #include <string>
 
-#include <tide/core/error.hpp>
+#include "tide/core/error.hpp"
 
 #if defined(TIDE_HAVE_LIBMVEC) && defined(__AVX2__) && defined(__x86_64__)
 #include <immintrin.h>
@@ -121,6 +121,24 @@ struct Pack4 {
   friend PackMask operator>(const Pack4& a, const Pack4& b) { return {a.x > b.x}; }
   friend PackMask operator>=(const Pack4& a, const Pack4& b) { return {a.x >= b.x}; }
 };
+
+/// The outcome of `a <=> b` for two Pack4 (both operands kept): compared with 0 it is the
+/// lane-by-lane PackMask of the comparison it stands for, so that the `<=>` of a scalar over
+/// Pack4 (Dual<Pack4, N>) rewrites `x < y` into Pack4's `<`, not into an ordering that would
+/// have to pick one lane.
+struct PackOrdering {
+  Pack4::Lanes lhs, rhs;
+  friend PackMask operator<(const PackOrdering& o, int) { return {o.lhs < o.rhs}; }
+  friend PackMask operator<=(const PackOrdering& o, int) { return {o.lhs <= o.rhs}; }
+  friend PackMask operator>(const PackOrdering& o, int) { return {o.lhs > o.rhs}; }
+  friend PackMask operator>=(const PackOrdering& o, int) { return {o.lhs >= o.rhs}; }
+  // The reversed forms, 0 < (b <=> a) for a < b.
+  friend PackMask operator<(int, const PackOrdering& o) { return {o.lhs > o.rhs}; }
+  friend PackMask operator<=(int, const PackOrdering& o) { return {o.lhs >= o.rhs}; }
+  friend PackMask operator>(int, const PackOrdering& o) { return {o.lhs < o.rhs}; }
+  friend PackMask operator>=(int, const PackOrdering& o) { return {o.lhs <= o.rhs}; }
+};
+inline PackOrdering operator<=>(const Pack4& a, const Pack4& b) { return {a.x, b.x}; }
 
 /// The four lanes to p[0..3] in one 32-byte store (p: 8-byte aligned).
 inline void store(const Pack4& a, double* p) {

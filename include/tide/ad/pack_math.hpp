@@ -11,9 +11,9 @@
 
 #include <type_traits>
 
-#include <tide/ad/dual.hpp>
-#include <tide/ad/dual_math.hpp>
-#include <tide/ad/pack.hpp>
+#include "tide/ad/dual.hpp"
+#include "tide/ad/dual_math.hpp"
+#include "tide/ad/pack.hpp"
 
 namespace tide::ad {
 

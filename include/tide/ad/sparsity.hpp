@@ -22,10 +22,11 @@
 #include <array>
 #include <bitset>
 #include <cmath>
+#include <compare>
 #include <cstddef>
 #include <type_traits>
 
-#include <tide/core/error.hpp>
+#include "tide/core/error.hpp"
 
 namespace tide::ad {
 
@@ -192,25 +193,13 @@ class SparsityScalar {
     return x.nonlinear(static_cast<double>(s) / x.value_);
   }
 
-  // ---- comparisons: values only ---------------------------------------------------------
+  // ---- comparisons: values only (== and <=> also give !=, <, <=, >, >= in both orders) ----
 
   friend bool operator==(const SparsityScalar& x, const SparsityScalar& y) {
     return x.value_ == y.value_;
   }
-  friend bool operator!=(const SparsityScalar& x, const SparsityScalar& y) {
-    return x.value_ != y.value_;
-  }
-  friend bool operator<(const SparsityScalar& x, const SparsityScalar& y) {
-    return x.value_ < y.value_;
-  }
-  friend bool operator<=(const SparsityScalar& x, const SparsityScalar& y) {
-    return x.value_ <= y.value_;
-  }
-  friend bool operator>(const SparsityScalar& x, const SparsityScalar& y) {
-    return x.value_ > y.value_;
-  }
-  friend bool operator>=(const SparsityScalar& x, const SparsityScalar& y) {
-    return x.value_ >= y.value_;
+  friend auto operator<=>(const SparsityScalar& x, const SparsityScalar& y) {
+    return x.value_ <=> y.value_;
   }
   template <class S>
     requires std::is_arithmetic_v<S>
@@ -219,58 +208,8 @@ class SparsityScalar {
   }
   template <class S>
     requires std::is_arithmetic_v<S>
-  friend bool operator!=(const SparsityScalar& x, S s) {
-    return x.value_ != static_cast<double>(s);
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend bool operator<(const SparsityScalar& x, S s) {
-    return x.value_ < static_cast<double>(s);
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend bool operator<=(const SparsityScalar& x, S s) {
-    return x.value_ <= static_cast<double>(s);
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend bool operator>(const SparsityScalar& x, S s) {
-    return x.value_ > static_cast<double>(s);
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend bool operator>=(const SparsityScalar& x, S s) {
-    return x.value_ >= static_cast<double>(s);
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend bool operator==(S s, const SparsityScalar& x) {
-    return static_cast<double>(s) == x.value_;
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend bool operator!=(S s, const SparsityScalar& x) {
-    return static_cast<double>(s) != x.value_;
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend bool operator<(S s, const SparsityScalar& x) {
-    return static_cast<double>(s) < x.value_;
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend bool operator<=(S s, const SparsityScalar& x) {
-    return static_cast<double>(s) <= x.value_;
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend bool operator>(S s, const SparsityScalar& x) {
-    return static_cast<double>(s) > x.value_;
-  }
-  template <class S>
-    requires std::is_arithmetic_v<S>
-  friend bool operator>=(S s, const SparsityScalar& x) {
-    return static_cast<double>(s) >= x.value_;
+  friend auto operator<=>(const SparsityScalar& x, S s) {
+    return x.value_ <=> static_cast<double>(s);
   }
 
  private:

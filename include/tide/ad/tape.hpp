@@ -27,15 +27,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <compare>
 #include <cstddef>
 #include <span>
 #include <type_traits>
 #include <vector>
 
-#include <tide/ad/chunks.hpp>
-#include <tide/ad/dual.hpp>
-#include <tide/ad/dual_math.hpp>
-#include <tide/core/error.hpp>
+#include "tide/ad/chunks.hpp"
+#include "tide/ad/dual.hpp"
+#include "tide/ad/dual_math.hpp"
+#include "tide/core/error.hpp"
 
 namespace tide::ad {
 
@@ -375,30 +376,26 @@ Taped<N> operator/(S s, const Taped<N>& x) {
   return detail::taped_unary(x, r, [&] { return -r / x.v; });
 }
 
-// ---- comparisons (values only) ------------------------------------------------------------
+// ---- comparisons: values only (== and <=> also give !=, <, <=, >, >= in both orders) -------
 
-#define TIDE_AD_TAPED_COMPARISON(op)                                 \
-  template <int N>                                                  \
-  bool operator op(const Taped<N>& x, const Taped<N>& y) {          \
-    return x.v.a op y.v.a;                                          \
-  }                                                                 \
-  template <int N, class S>                                         \
-    requires std::is_arithmetic_v<S>                                \
-  bool operator op(const Taped<N>& x, S s) {                        \
-    return x.v.a op static_cast<double>(s);                         \
-  }                                                                 \
-  template <int N, class S>                                         \
-    requires std::is_arithmetic_v<S>                                \
-  bool operator op(S s, const Taped<N>& x) {                        \
-    return static_cast<double>(s) op x.v.a;                         \
-  }
-TIDE_AD_TAPED_COMPARISON(==)
-TIDE_AD_TAPED_COMPARISON(!=)
-TIDE_AD_TAPED_COMPARISON(<)
-TIDE_AD_TAPED_COMPARISON(<=)
-TIDE_AD_TAPED_COMPARISON(>)
-TIDE_AD_TAPED_COMPARISON(>=)
-#undef TIDE_AD_TAPED_COMPARISON
+template <int N>
+bool operator==(const Taped<N>& x, const Taped<N>& y) {
+  return x.v.a == y.v.a;
+}
+template <int N>
+auto operator<=>(const Taped<N>& x, const Taped<N>& y) {
+  return x.v.a <=> y.v.a;
+}
+template <int N, class S>
+  requires std::is_arithmetic_v<S>
+bool operator==(const Taped<N>& x, S s) {
+  return x.v.a == static_cast<double>(s);
+}
+template <int N, class S>
+  requires std::is_arithmetic_v<S>
+auto operator<=>(const Taped<N>& x, S s) {
+  return x.v.a <=> static_cast<double>(s);
+}
 
 // ---- math functions -----------------------------------------------------------------------
 

@@ -33,7 +33,7 @@
 #include <limits>
 #include <vector>
 
-#include <tide/core/error.hpp>
+#include "tide/core/error.hpp"
 
 namespace tide::cmaes {
 

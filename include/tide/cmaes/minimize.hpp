@@ -21,8 +21,8 @@
 #include <thread>
 #include <vector>
 
-#include <tide/cmaes/optimizer.hpp>
-#include <tide/core/error.hpp>
+#include "tide/cmaes/optimizer.hpp"
+#include "tide/core/error.hpp"
 
 namespace tide::cmaes {
 

@@ -37,41 +37,23 @@
 #include <string_view>
 #include <vector>
 
-#include <tide/cmaes/bounds.hpp>
-#include <tide/cmaes/options.hpp>
-#include <tide/cmaes/random.hpp>
-#include <tide/cmaes/state_text.hpp>
-#include <tide/core/error.hpp>
+#include "tide/cmaes/bounds.hpp"
+#include "tide/cmaes/options.hpp"
+#include "tide/cmaes/random.hpp"
+#include "tide/cmaes/statistics.hpp"
+#include "tide/core/error.hpp"
 
 namespace tide::cmaes {
 
+class Optimizer;
 namespace detail {
-
-/// Median of values (sorted copy; +inf stays +inf).
-inline double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const std::size_t h = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(h), v.end());
-  const double upper = v[h];
-  if (v.size() % 2) return upper;
-  const double lower = *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(h));
-  return 0.5 * (lower + upper);
-}
-
-/// pycma's Mh.prctile: percentile p (0..100) of sorted data with linear interpolation.
-inline double percentile_sorted(const std::vector<double>& sorted, double p) {
-  const double n = static_cast<double>(sorted.size());
-  const double fi = p * n / 100.0 - 0.5;
-  if (fi <= 0.0) return sorted.front();
-  if (fi >= n - 1.0) return sorted.back();
-  const auto i = static_cast<std::size_t>(fi);
-  const double frac = fi - static_cast<double>(i);
-  return (1.0 - frac) * sorted[i] + frac * sorted[i + 1];
-}
-
-/// A failed value (NaN, +inf, -inf) ranks after every finite one.
-inline double rank_key(double v) { return std::isfinite(v) ? v : std::numeric_limits<double>::infinity(); }
-
+// Parts of the optimiser in headers of their own, one concern each (included at the end).
+inline void handle_uncertainty(Optimizer& es, const std::vector<double>& f,
+                               const std::vector<double>& f_re);  // noise.hpp
+inline Termination run_end_reason(const Optimizer& es, const std::vector<double>& f);  // termination.hpp
+inline bool stagnated(const Optimizer& es);                       // termination.hpp
+inline std::string save_state(const Optimizer& es);               // saved_state.hpp
+inline Optimizer restore_state(std::string_view text);            // saved_state.hpp
 }  // namespace detail
 
 /// CMA-ES optimiser with an ask/tell interface (see the file comment).
@@ -165,7 +147,7 @@ class Optimizer {
     } else {
       consecutive_failed_ = 0;
       update(order, f);
-      if (options_.noise.enabled && pending_reevaluations_ > 0) handle_uncertainty(f, f_re);
+      if (options_.noise.enabled && pending_reevaluations_ > 0) detail::handle_uncertainty(*this, f, f_re);
     }
     ++run_generation_;
     ++generations_;
@@ -244,127 +226,20 @@ class Optimizer {
   double c_mu() const { return cmu_; }
 
   /// The whole state as text (options included), exact to the bit; may be
-  /// called at any time, also between ask() and tell().
-  std::string save() const {
-    detail::StateWriter w;
-    w.key("tide-cmaes-state");
-    w.value(1);
-    write_options(w);
-    w.key("lambda"); w.value(lambda_);
-    w.key("run_generation"); w.value(run_generation_);
-    w.key("eigen_generation"); w.value(eigen_generation_);
-    w.key("generations"); w.value(generations_);
-    w.key("evaluations"); w.value(evaluations_);
-    w.key("failed"); w.value(failed_);
-    w.key("restarts"); w.value(restarts_);
-    w.key("consecutive_failed"); w.value(consecutive_failed_);
-    w.key("decomposition_failed"); w.value(decomposition_failed_);
-    w.key("termination"); w.value(static_cast<int>(termination_));
-    w.key("mean"); w.vector(mean_);
-    w.key("sigma"); w.value(sigma_);
-    w.key("C"); w.matrix(C_);
-    w.key("B"); w.matrix(B_);
-    w.key("D"); w.vector(D_);
-    w.key("pc"); w.vector(pc_);
-    w.key("ps"); w.vector(ps_);
-    w.key("best_f"); w.value(best_f_);
-    w.key("best_x"); w.vector(best_x_);
-    w.key("hist_best"); w.vector(hist_best_);
-    w.key("stag_best"); w.vector(stag_best_);
-    w.key("stag_median"); w.vector(stag_median_);
-    w.key("run_terminations"); w.value(static_cast<std::int64_t>(run_terminations_.size()));
-    for (Termination t : run_terminations_) w.value(static_cast<int>(t));
-    w.key("population_sizes"); w.value(static_cast<std::int64_t>(population_sizes_.size()));
-    for (int p : population_sizes_) w.value(p);
-    w.key("noise_s"); w.value(noise_s_);
-    w.key("noise_evaluations"); w.value(noise_evaluations_);
-    w.key("pending"); w.value(pending_);
-    w.key("pending_reevaluations"); w.value(pending_reevaluations_);
-    w.key("pending_repeats"); w.value(pending_repeats_);
-    w.key("Z"); w.matrix(pending_ ? Z_ : Eigen::MatrixXd(n_, 0));
-    w.key("rng_index"); w.value(rng_.index);
-    w.key("rng_state");
-    for (std::uint64_t s : rng_.state) w.value(s);
-    w.key("end");
-    return std::move(w).str();
-  }
-
+  /// called at any time, also between ask() and tell() (saved_state.hpp).
+  std::string save() const { return detail::save_state(*this); }
   /// Rebuilds an optimiser from save(); it continues exactly as the saved one would.
   /// @throws tide::ParseError for malformed or inconsistent text
-  static Optimizer restore(std::string_view text) {
-    detail::StateReader r(text);
-    r.expect_key("tide-cmaes-state");
-    TIDE_CHECK(r.integer(0, 1000) == 1, tide::ParseError, "cmaes state: unsupported format version; expected 1");
-    Options o = read_options(r);
-    Optimizer es = [&]() {
-      try {
-        return Optimizer(o);
-      } catch (const tide::ParseError&) {
-        throw;
-      } catch (const tide::Error& e) {
-        throw tide::ParseError(std::string("cmaes state: the saved options are invalid: ") + e.what());
-      }
-    }();
-    const std::int64_t big = std::numeric_limits<std::int64_t>::max();
-    const std::int64_t n = es.n_;
-    r.expect_key("lambda");
-    es.lambda_ = static_cast<int>(r.integer(2, detail::StateReader::max_count));
-    es.set_population(es.lambda_);
-    r.expect_key("run_generation"); es.run_generation_ = r.integer(0, big);
-    r.expect_key("eigen_generation"); es.eigen_generation_ = r.integer(0, big);
-    r.expect_key("generations"); es.generations_ = r.integer(0, big);
-    r.expect_key("evaluations"); es.evaluations_ = r.integer(0, big);
-    r.expect_key("failed"); es.failed_ = r.integer(0, big);
-    r.expect_key("restarts"); es.restarts_ = static_cast<int>(r.integer(0, 1 << 30));
-    r.expect_key("consecutive_failed"); es.consecutive_failed_ = static_cast<int>(r.integer(0, 1 << 30));
-    r.expect_key("decomposition_failed"); es.decomposition_failed_ = r.boolean();
-    r.expect_key("termination");
-    es.termination_ = static_cast<Termination>(r.integer(0, static_cast<int>(Termination::UserStop)));
-    r.expect_key("mean"); es.mean_ = r.vector(n);
-    r.expect_key("sigma"); es.sigma_ = r.real();
-    r.expect_key("C"); es.C_ = r.matrix(n, n);
-    r.expect_key("B"); es.B_ = r.matrix(n, n);
-    r.expect_key("D"); es.D_ = r.vector(n);
-    r.expect_key("pc"); es.pc_ = r.vector(n);
-    r.expect_key("ps"); es.ps_ = r.vector(n);
-    r.expect_key("best_f"); es.best_f_ = r.real();
-    r.expect_key("best_x"); es.best_x_ = r.vector();
-    TIDE_CHECK(es.best_x_.size() == 0 || es.best_x_.size() == n, tide::ParseError,
-               "cmaes state: key 'best_x' has size " << es.best_x_.size() << "; expected 0 or " << n);
-    r.expect_key("hist_best"); es.hist_best_ = r.std_vector();
-    r.expect_key("stag_best"); es.stag_best_ = r.std_vector();
-    r.expect_key("stag_median"); es.stag_median_ = r.std_vector();
-    TIDE_CHECK(es.stag_best_.size() == es.stag_median_.size(), tide::ParseError,
-               "cmaes state: stagnation histories of sizes " << es.stag_best_.size() << " and "
-                                                             << es.stag_median_.size() << "; expected equal");
-    r.expect_key("run_terminations");
-    es.run_terminations_.resize(static_cast<std::size_t>(r.integer(0, 1 << 20)));
-    for (auto& t : es.run_terminations_) t = static_cast<Termination>(r.integer(0, static_cast<int>(Termination::UserStop)));
-    r.expect_key("population_sizes");
-    es.population_sizes_.resize(static_cast<std::size_t>(r.integer(0, 1 << 20)));
-    for (auto& p : es.population_sizes_) p = static_cast<int>(r.integer(2, detail::StateReader::max_count));
-    r.expect_key("noise_s"); es.noise_s_ = r.real();
-    r.expect_key("noise_evaluations"); es.noise_evaluations_ = r.real();
-    r.expect_key("pending"); es.pending_ = r.boolean();
-    r.expect_key("pending_reevaluations");
-    es.pending_reevaluations_ = static_cast<int>(r.integer(0, es.lambda_));
-    r.expect_key("pending_repeats");
-    es.pending_repeats_ = static_cast<int>(r.integer(1, std::max(1, o.noise.max_evaluations_per_solution)));
-    r.expect_key("Z"); es.Z_ = r.matrix(n, es.pending_ ? es.lambda_ : 0);
-    r.expect_key("rng_index"); es.rng_.index = static_cast<int>(r.integer(0, Mt19937_64::n));
-    r.expect_key("rng_state");
-    for (auto& s : es.rng_.state) s = r.unsigned_integer();
-    r.expect_key("end");
-    r.expect_end();
-    TIDE_CHECK(std::isfinite(es.sigma_) && es.sigma_ > 0.0, tide::ParseError,
-               "cmaes state: sigma = " << es.sigma_ << "; expected a finite number > 0");
-    TIDE_CHECK(es.noise_evaluations_ >= 1.0, tide::ParseError,
-               "cmaes state: noise_evaluations = " << es.noise_evaluations_ << "; expected >= 1");
-    es.batch_valid_ = false;
-    return es;
-  }
+  static Optimizer restore(std::string_view text) { return detail::restore_state(text); }
 
  private:
+  friend void detail::handle_uncertainty(Optimizer&, const std::vector<double>&,
+                                         const std::vector<double>&);
+  friend Termination detail::run_end_reason(const Optimizer&, const std::vector<double>&);
+  friend bool detail::stagnated(const Optimizer&);
+  friend std::string detail::save_state(const Optimizer&);
+  friend Optimizer detail::restore_state(std::string_view);
+
   // --- strategy parameters (tutorial Appendix A) ---------------------------
   void set_population(int lambda) {
     lambda_ = lambda;
@@ -537,55 +412,6 @@ class Optimizer {
     D_ = ev.cwiseSqrt();
   }
 
-  /// UH-CMA-ES uncertainty measurement and treatment (Hansen et al. 2009, pycma's NoiseHandler).
-  void handle_uncertainty(const std::vector<double>& f, const std::vector<double>& f_re) {
-    const int lam = lambda_;
-    const auto L = static_cast<std::size_t>(2 * lam);
-    std::vector<double> all(L);
-    for (int i = 0; i < lam; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      all[k] = f[k];
-      all[k + static_cast<std::size_t>(lam)] = i < pending_reevaluations_ ? f_re[k] : f[k];
-    }
-    std::vector<int> idx(L);
-    std::iota(idx.begin(), idx.end(), 0);
-    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {
-      return all[static_cast<std::size_t>(a)] < all[static_cast<std::size_t>(b)];
-    });
-    std::vector<int> rank(L);
-    for (std::size_t r = 0; r < L; ++r) rank[static_cast<std::size_t>(idx[r])] = static_cast<int>(r);
-    const double theta = options_.noise.theta;
-    std::vector<double> dist(L - 1);
-    auto limit = [&](int ra, int rb) {
-      const int centre = ra + 1 - (ra > rb ? 1 : 0);
-      for (std::size_t r = 1; r < L; ++r) dist[r - 1] = std::abs(static_cast<double>(static_cast<int>(r) - centre));
-      std::sort(dist.begin(), dist.end());
-      return detail::percentile_sorted(dist, theta * 50.0);
-    };
-    double s = 0.0;
-    for (int i = 0; i < pending_reevaluations_; ++i) {
-      const int r0 = rank[static_cast<std::size_t>(i)];
-      const int r1 = rank[static_cast<std::size_t>(i + lam)];
-      const int diff = r0 - r1;
-      const int delta = diff - (diff > 0 ? 1 : (diff < 0 ? -1 : 0));
-      const double lim = 0.5 * (limit(r0, r1) + limit(r1, r0));
-      s += std::abs(static_cast<double>(delta)) - std::max(lim, 1.0);
-    }
-    s /= static_cast<double>(pending_reevaluations_);
-    noise_s_ += options_.noise.cumulation * (s - noise_s_);
-    const double n = static_cast<double>(n_);
-    const double alpha_sigma = options_.noise.alpha_sigma > 0.0 ? options_.noise.alpha_sigma : 1.0 + 2.0 / (n + 10.0);
-    const double alpha_evals =
-        options_.noise.alpha_evaluations > 0.0 ? options_.noise.alpha_evaluations : 1.0 + 2.0 / (n + 10.0);
-    const double max_evals = static_cast<double>(options_.noise.max_evaluations_per_solution);
-    if (noise_s_ > 0.0) {
-      noise_evaluations_ = std::min(noise_evaluations_ * alpha_evals, max_evals);
-      sigma_ *= alpha_sigma;
-    } else {
-      noise_evaluations_ = std::max(noise_evaluations_ * std::pow(alpha_evals, -0.25), 1.0);
-    }
-  }
-
   // --- termination -----------------------------------------------------------
   void check_termination(const std::vector<double>& f) {
     Termination reason = Termination::None;
@@ -595,7 +421,7 @@ class Optimizer {
     } else if (evaluations_ >= options_.max_evaluations) {
       reason = Termination::MaxEvaluations;
     } else {
-      reason = run_end_reason(f);
+      reason = detail::run_end_reason(*this, f);
       final_reason = false;
     }
     if (reason == Termination::None) return;
@@ -608,127 +434,6 @@ class Optimizer {
       return;
     }
     termination_ = reason;
-  }
-
-  Termination run_end_reason(const std::vector<double>& f) const {
-    if (consecutive_failed_ >= options_.max_failed_generations) return Termination::AllFailed;
-    if (decomposition_failed_) return Termination::ConditionCov;
-    if (consecutive_failed_ == 0 && options_.tol_fun > 0.0 && !hist_best_.empty()) {
-      // The range of the current values is taken over the successful ones, so
-      // that a few failed (e.g. infeasible) members near a constrained optimum
-      // do not keep the run alive forever; at least mu of them must succeed.
-      const auto [lo, hi] = std::minmax_element(hist_best_.begin(), hist_best_.end());
-      double flo = std::numeric_limits<double>::infinity(), fhi = -flo;
-      int finite = 0;
-      for (double v : f)
-        if (std::isfinite(v)) flo = std::min(flo, v), fhi = std::max(fhi, v), ++finite;
-      if (finite >= std::max(1, lambda_ / 2) && *hi - *lo < options_.tol_fun && fhi - flo < options_.tol_fun)
-        return Termination::TolFun;
-    }
-    if (options_.tol_x > 0.0) {
-      bool small = true;
-      for (int i = 0; i < n_ && small; ++i)
-        small = sigma_ * std::sqrt(C_(i, i)) < options_.tol_x && sigma_ * std::abs(pc_[i]) < options_.tol_x;
-      if (small) return Termination::TolX;
-    }
-    if (options_.no_effect) {
-      const int axis = static_cast<int>(run_generation_ % n_);
-      const double step = 0.1 * sigma_ * D_[axis];
-      bool unchanged = true;
-      for (int i = 0; i < n_ && unchanged; ++i) unchanged = mean_[i] + step * B_(i, axis) == mean_[i];
-      if (unchanged) return Termination::NoEffectAxis;
-      for (int i = 0; i < n_; ++i)
-        if (mean_[i] + 0.2 * sigma_ * std::sqrt(C_(i, i)) == mean_[i]) return Termination::NoEffectCoord;
-    }
-    const double d_max = D_.maxCoeff();
-    const double d_min = D_.minCoeff();
-    if (options_.tol_condition > 0.0 && d_max * d_max > options_.tol_condition * d_min * d_min)
-      return Termination::ConditionCov;
-    if (options_.tol_up_sigma > 0.0 && sigma_ * d_max > options_.tol_up_sigma * options_.sigma0)
-      return Termination::TolUpSigma;
-    if (options_.stagnation && stagnated()) return Termination::Stagnation;
-    return Termination::None;
-  }
-
-  /// Tutorial B.3 "Stagnation": over the last max(120 + 30 n/lambda, 0.2 g)
-  /// generations (at most 20000), the medians of the most recent 30% of the
-  /// best and of the median values are no better than those of the oldest 30%.
-  bool stagnated() const {
-    const double g = static_cast<double>(run_generation_);
-    const double min_len = 120.0 + 30.0 * static_cast<double>(n_) / static_cast<double>(lambda_);
-    const auto window = static_cast<std::size_t>(std::min(std::max(min_len, 0.2 * g), static_cast<double>(stagnation_cap)));
-    if (stag_best_.size() < window || window < 10) return false;
-    const std::size_t part = static_cast<std::size_t>(0.3 * static_cast<double>(window));
-    auto compare = [&](const std::vector<double>& h) {
-      const std::size_t begin = h.size() - window;
-      std::vector<double> old_part(h.begin() + static_cast<std::ptrdiff_t>(begin),
-                                   h.begin() + static_cast<std::ptrdiff_t>(begin + part));
-      std::vector<double> new_part(h.end() - static_cast<std::ptrdiff_t>(part), h.end());
-      return detail::median(new_part) >= detail::median(old_part);
-    };
-    return compare(stag_best_) && compare(stag_median_);
-  }
-
-  // --- save / restore of the options ----------------------------------------
-  void write_options(detail::StateWriter& w) const {
-    const Options& o = options_;
-    w.key("x0"); w.vector(o.x0);
-    w.key("sigma0"); w.value(o.sigma0);
-    w.key("lower"); w.vector(o.lower);
-    w.key("upper"); w.vector(o.upper);
-    w.key("population"); w.value(o.population);
-    w.key("active"); w.value(o.active);
-    w.key("seed"); w.value(*o.seed);
-    w.key("max_evaluations"); w.value(o.max_evaluations);
-    w.key("target"); w.value(o.target);
-    w.key("tol_fun"); w.value(o.tol_fun);
-    w.key("tol_x"); w.value(o.tol_x);
-    w.key("tol_condition"); w.value(o.tol_condition);
-    w.key("tol_up_sigma"); w.value(o.tol_up_sigma);
-    w.key("stagnation"); w.value(o.stagnation);
-    w.key("no_effect"); w.value(o.no_effect);
-    w.key("max_failed_generations"); w.value(o.max_failed_generations);
-    w.key("max_restarts"); w.value(o.restarts.max_restarts);
-    w.key("population_factor"); w.value(o.restarts.population_factor);
-    w.key("noise_enabled"); w.value(o.noise.enabled);
-    w.key("noise_reevaluations"); w.value(o.noise.reevaluations);
-    w.key("noise_max_evaluations_per_solution"); w.value(o.noise.max_evaluations_per_solution);
-    w.key("noise_theta"); w.value(o.noise.theta);
-    w.key("noise_cumulation"); w.value(o.noise.cumulation);
-    w.key("noise_alpha_sigma"); w.value(o.noise.alpha_sigma);
-    w.key("noise_alpha_evaluations"); w.value(o.noise.alpha_evaluations);
-  }
-
-  static Options read_options(detail::StateReader& r) {
-    const std::int64_t big = std::numeric_limits<std::int64_t>::max();
-    Options o;
-    r.expect_key("x0"); o.x0 = r.vector();
-    r.expect_key("sigma0"); o.sigma0 = r.real();
-    r.expect_key("lower"); o.lower = r.vector();
-    r.expect_key("upper"); o.upper = r.vector();
-    r.expect_key("population"); o.population = static_cast<int>(r.integer(0, detail::StateReader::max_count));
-    r.expect_key("active"); o.active = r.boolean();
-    r.expect_key("seed"); o.seed = r.unsigned_integer();
-    r.expect_key("max_evaluations"); o.max_evaluations = r.integer(0, big);
-    r.expect_key("target"); o.target = r.real();
-    r.expect_key("tol_fun"); o.tol_fun = r.real();
-    r.expect_key("tol_x"); o.tol_x = r.real();
-    r.expect_key("tol_condition"); o.tol_condition = r.real();
-    r.expect_key("tol_up_sigma"); o.tol_up_sigma = r.real();
-    r.expect_key("stagnation"); o.stagnation = r.boolean();
-    r.expect_key("no_effect"); o.no_effect = r.boolean();
-    r.expect_key("max_failed_generations"); o.max_failed_generations = static_cast<int>(r.integer(1, 1 << 30));
-    r.expect_key("max_restarts"); o.restarts.max_restarts = static_cast<int>(r.integer(0, 1 << 30));
-    r.expect_key("population_factor"); o.restarts.population_factor = r.real();
-    r.expect_key("noise_enabled"); o.noise.enabled = r.boolean();
-    r.expect_key("noise_reevaluations"); o.noise.reevaluations = r.real();
-    r.expect_key("noise_max_evaluations_per_solution");
-    o.noise.max_evaluations_per_solution = static_cast<int>(r.integer(1, 1 << 30));
-    r.expect_key("noise_theta"); o.noise.theta = r.real();
-    r.expect_key("noise_cumulation"); o.noise.cumulation = r.real();
-    r.expect_key("noise_alpha_sigma"); o.noise.alpha_sigma = r.real();
-    r.expect_key("noise_alpha_evaluations"); o.noise.alpha_evaluations = r.real();
-    return o;
   }
 
   static constexpr std::size_t stagnation_cap = 20000;
@@ -779,3 +484,8 @@ class Optimizer {
 };
 
 }  // namespace tide::cmaes
+
+// The parts declared above (each header includes this one first).
+#include "tide/cmaes/noise.hpp"
+#include "tide/cmaes/saved_state.hpp"
+#include "tide/cmaes/termination.hpp"

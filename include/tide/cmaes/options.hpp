@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-#include <tide/core/error.hpp>
+#include "tide/core/error.hpp"
 
 namespace tide::cmaes {
 

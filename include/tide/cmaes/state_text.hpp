@@ -19,7 +19,7 @@
 #include <system_error>
 #include <vector>
 
-#include <tide/core/error.hpp>
+#include "tide/core/error.hpp"
 
 namespace tide::cmaes::detail {
 

@@ -32,8 +32,8 @@
 #include <utility>
 #include <vector>
 
-#include <tide/codesign/study.hpp>
-#include <tide/core/error.hpp>
+#include "tide/codesign/study.hpp"
+#include "tide/core/error.hpp"
 
 namespace tide::codesign {
 

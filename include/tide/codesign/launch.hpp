@@ -13,12 +13,12 @@
 #include <string>
 #include <thread>
 
-#include <tide/codesign/archive.hpp>
-#include <tide/codesign/nested.hpp>
-#include <tide/codesign/process_pool.hpp>
-#include <tide/core/error.hpp>
+#include "tide/codesign/archive.hpp"
+#include "tide/codesign/nested.hpp"
+#include "tide/codesign/process_pool.hpp"
+#include "tide/core/error.hpp"
 #ifdef TIDE_HAVE_MPI
-#include <tide/codesign/mpi_backend.hpp>
+#include "tide/codesign/mpi_backend.hpp"
 #endif
 
 namespace tide::codesign {

@@ -73,8 +73,8 @@
 #include <utility>
 #include <vector>
 
-#include <tide/codesign/backend.hpp>
-#include <tide/core/error.hpp>
+#include "tide/codesign/backend.hpp"
+#include "tide/core/error.hpp"
 
 namespace tide::codesign {
 

@@ -36,12 +36,12 @@
 #include <utility>
 #include <vector>
 
-#include <tide/cmaes/optimizer.hpp>
-#include <tide/codesign/archive.hpp>
-#include <tide/codesign/backend.hpp>
-#include <tide/codesign/progress.hpp>
-#include <tide/codesign/study.hpp>
-#include <tide/core/error.hpp>
+#include "tide/cmaes/optimizer.hpp"
+#include "tide/codesign/archive.hpp"
+#include "tide/codesign/backend.hpp"
+#include "tide/codesign/progress.hpp"
+#include "tide/codesign/study.hpp"
+#include "tide/core/error.hpp"
 
 namespace tide::codesign {
 

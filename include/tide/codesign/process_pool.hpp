@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
-#include <tide/codesign/backend.hpp>
-#include <tide/core/error.hpp>
+#include "tide/codesign/backend.hpp"
+#include "tide/core/error.hpp"
 
 namespace tide::codesign {
 

@@ -17,8 +17,8 @@
 #include <utility>
 #include <vector>
 
-#include <tide/codesign/backend.hpp>
-#include <tide/codesign/wire.hpp>
+#include "tide/codesign/backend.hpp"
+#include "tide/codesign/wire.hpp"
 
 namespace tide::codesign {
 

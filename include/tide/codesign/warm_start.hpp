@@ -8,8 +8,8 @@
 
 #include <string>
 
-#include <tide/codesign/wire.hpp>
-#include <tide/nlp/result.hpp>
+#include "tide/codesign/wire.hpp"
+#include "tide/nlp/result.hpp"
 
 namespace tide::codesign {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-#include <tide/core/error.hpp>
+#include "tide/core/error.hpp"
 
 namespace tide::codesign {
 

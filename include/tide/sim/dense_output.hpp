@@ -19,7 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
-#include <tide/core/error.hpp>
+#include "tide/core/error.hpp"
 #include <utility>
 #include <vector>
 

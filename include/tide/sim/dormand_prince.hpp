@@ -34,8 +34,8 @@
 #include <limits>
 #include <sstream>
 #include <string>
-#include <tide/core/error.hpp>
-#include <tide/sim/dense_output.hpp>
+#include "tide/core/error.hpp"
+#include "tide/sim/dense_output.hpp"
 #include <type_traits>
 #include <utility>
 #include <vector>

@@ -17,8 +17,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <tide/core/error.hpp>
-#include <tide/transcription/quadrature.hpp>
+#include "tide/core/error.hpp"
+#include "tide/transcription/quadrature.hpp"
 #include <vector>
 
 namespace tide::transcription {

@@ -31,7 +31,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <tide/core/error.hpp>
+#include "tide/core/error.hpp"
 
 namespace tide::transcription {
 
