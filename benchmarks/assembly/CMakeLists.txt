@@ -1,5 +1,4 @@
-# Derivative-assembly microbenchmarks (issue 3), added by benchmarks/CMakeLists.txt with
-# add_subdirectory(assembly). Results and the command that produces them: docs/benchmarks.md
+# Derivative-assembly microbenchmarks (issue 3), added by benchmarks/CMakeLists.txt. Results and the command that produces them: docs/benchmarks.md
 # (assembly section), scripts/run-benchmarks.sh.
 #
 #   tide_bench_assembly  tide's g / Jacobian / Hessian / setup against the baselines in one
@@ -38,7 +37,9 @@ add_executable(tide_bench_assembly
   ${CMAKE_CURRENT_SOURCE_DIR}/alloc_counter.cpp)
 target_link_libraries(tide_bench_assembly PRIVATE tide::tide benchmark::benchmark
                       tide_project_warnings)
-target_include_directories(tide_bench_assembly PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The problems (tests/support/assembly_problems.hpp) are the ones the derivative tests prove exact.
+target_include_directories(tide_bench_assembly PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/tests)
 if(tide_bench_adolc_target)
   target_link_libraries(tide_bench_assembly PRIVATE ${tide_bench_adolc_target})
   target_compile_definitions(tide_bench_assembly PRIVATE TIDE_BENCH_WITH_ADOLC)
@@ -50,15 +51,15 @@ else()
 endif()
 message(STATUS "tide assembly benchmarks: finite-difference and Eigen AutoDiffScalar baselines are built")
 
-# --- the FOWT example's inner optimal-control problem (examples/fowt/oloc.hpp), when present -
-set(tide_bench_examples_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../examples)
-if(EXISTS ${tide_bench_examples_dir}/fowt/oloc.hpp)
-  target_include_directories(tide_bench_assembly PRIVATE ${tide_bench_examples_dir})
+# --- the FOWT example's inner optimal-control problem (examples/fowt/oloc.hpp), when the
+# examples are built (their dependencies are then found) ---------------------------------------
+if(TARGET fowt_lib)
+  target_include_directories(tide_bench_assembly PRIVATE ${PROJECT_SOURCE_DIR}/examples)
   target_compile_definitions(tide_bench_assembly PRIVATE TIDE_BENCH_WITH_FOWT
-    FOWT_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data")
+    FOWT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   message(STATUS "tide assembly benchmarks: FOWT inner problem (examples/fowt/oloc.hpp) included")
 else()
-  message(STATUS "tide assembly benchmarks: examples/fowt/oloc.hpp not found, FOWT problem skipped")
+  message(STATUS "tide assembly benchmarks: examples off, FOWT problem skipped")
 endif()
 
 add_executable(tide_bench_dual ${CMAKE_CURRENT_SOURCE_DIR}/bench_dual.cpp)

@@ -42,7 +42,7 @@
 #include "baseline_eigen.hpp"
 #include "baseline_fd.hpp"
 #include "node_assembly.hpp"
-#include "problems.hpp"
+#include "support/assembly_problems.hpp"
 #include "tide/nlp/transcribed_nlp.hpp"
 #include "tide/transcription/transcription.hpp"
 #ifdef TIDE_BENCH_WITH_ADOLC
@@ -838,8 +838,8 @@ int main(int argc, char** argv) {
   // earlier builds would (docs/benchmarks.md, "Setup, cold and warm").
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
-  register_problem<bench::CartPole>();
-  register_problem<bench::Quadrotor>();
+  register_problem<tide::testing::CartPole>();
+  register_problem<tide::testing::Quadrotor>();
 #ifdef TIDE_BENCH_WITH_FOWT
   // The FOWT model costs ~5 us per node evaluation (about 50x the quadrotor's): up to 10^4
   // nodes, so that a full run stays within a quarter of an hour.

@@ -9,27 +9,19 @@
 
 #include <tide/cmaes.hpp>
 
+#include "support/objectives.hpp"
 #include "support/sanitizer.hpp"
 
 namespace {
 
 using namespace tide::cmaes;
+using tide::test::rosenbrock;
 
 #ifdef TIDE_TEST_SANITIZED
 constexpr int seeds = 3;
 #else
 constexpr int seeds = 11;
 #endif
-
-double rosenbrock(const Eigen::VectorXd& x) {
-  double s = 0.0;
-  for (Eigen::Index i = 0; i + 1 < x.size(); ++i) {
-    const double a = x[i] * x[i] - x[i + 1];
-    const double b = x[i] - 1.0;
-    s += 100.0 * a * a + b * b;
-  }
-  return s;
-}
 
 /// Distance of the final mean to the optimum (1, ..., 1) after a fixed budget.
 double final_distance(bool uncertainty_handling, std::uint64_t seed) {

@@ -15,11 +15,13 @@
 
 #include <tide/cmaes.hpp>
 
+#include "support/objectives.hpp"
 #include "support/sanitizer.hpp"
 
 namespace {
 
 using namespace tide::cmaes;
+using tide::test::rosenbrock;
 
 // Sanitizer builds are 10-50x slower: they run fewer seeds (statistics are
 // then looser, so the sanitized build checks a wider band). Normal builds run
@@ -40,16 +42,6 @@ double ellipsoid(const Eigen::VectorXd& x) {
   const auto n = x.size();
   double s = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) s += std::pow(1e6, static_cast<double>(i) / static_cast<double>(n - 1)) * x[i] * x[i];
-  return s;
-}
-
-double rosenbrock(const Eigen::VectorXd& x) {
-  double s = 0.0;
-  for (Eigen::Index i = 0; i + 1 < x.size(); ++i) {
-    const double a = x[i] * x[i] - x[i + 1];
-    const double b = x[i] - 1.0;
-    s += 100.0 * a * a + b * b;
-  }
   return s;
 }
 

@@ -11,20 +11,13 @@
 
 #include <tide/cmaes.hpp>
 
+#include "support/objectives.hpp"
+
 namespace {
 
 using namespace tide::cmaes;
+using tide::test::rosenbrock;
 using ::testing::HasSubstr;
-
-double rosenbrock(const Eigen::VectorXd& x) {
-  double s = 0.0;
-  for (Eigen::Index i = 0; i + 1 < x.size(); ++i) {
-    const double a = x[i] * x[i] - x[i + 1];
-    const double b = x[i] - 1.0;
-    s += 100.0 * a * a + b * b;
-  }
-  return s;
-}
 
 Options rosen_options(std::uint64_t seed) {
   Options o;

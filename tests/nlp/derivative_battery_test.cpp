@@ -7,8 +7,8 @@
 
 #include <random>
 
-#include "benchmarks/assembly/problems.hpp"
 #include "examples/classic/problems.hpp"
+#include "support/assembly_problems.hpp"
 #include "support/test_problems.hpp"
 #include "tide/nlp/derivative_check.hpp"
 
@@ -83,8 +83,9 @@ void run_all_methods(const P& problem) {
 TEST(DerivativeBattery, Brachistochrone) { run_all_methods(classic::Brachistochrone{}); }
 // The benchmarks' wide problem: 13 Hessian inputs, so the setup chooses forward-over-reverse.
 TEST(DerivativeBattery, QuadrotorChoosesForwardOverReverse) {
-  const bench::Quadrotor q;
-  tide::nlp::TranscribedNlp<bench::Quadrotor> nlp(q, Method::Radau, Mesh::uniform(2), q.guess());
+  const tide::testing::Quadrotor q;
+  tide::nlp::TranscribedNlp<tide::testing::Quadrotor> nlp(q, Method::Radau, Mesh::uniform(2),
+                                                          q.guess());
   EXPECT_EQ(nlp.hessian_inputs(), 13);
   EXPECT_EQ(nlp.node_hessian(), tide::nlp::NodeHessian::ForwardOverReverse);
   EXPECT_LT(nlp.hessian_colours(), nlp.hessian_inputs());  // the star colouring compresses

@@ -18,8 +18,8 @@
 #include <span>
 #include <vector>
 
-#include "benchmarks/assembly/problems.hpp"
 #include "examples/classic/problems.hpp"
+#include "support/assembly_problems.hpp"
 #include "support/test_problems.hpp"
 #include "tide/nlp/derivative_check.hpp"
 #include "tide/nlp/transcribed_nlp.hpp"
@@ -114,19 +114,19 @@ TEST(NodeBatching, Brachistochrone) { expect_all_methods(classic::Brachistochron
 TEST(NodeBatching, MinimumTimeDoubleIntegrator) {
   expect_all_methods(classic::MinimumTimeDoubleIntegrator{});
 }
-TEST(NodeBatching, CartPole) { expect_all_methods(bench::CartPole{}); }
-TEST(NodeBatching, Quadrotor) { expect_all_methods(bench::Quadrotor{}); }
+TEST(NodeBatching, CartPole) { expect_all_methods(tide::testing::CartPole{}); }
+TEST(NodeBatching, Quadrotor) { expect_all_methods(tide::testing::Quadrotor{}); }
 
 // Uniform meshes long enough that most batches are four nodes sharing one scatter map
 // (ScatterMap::assign4): consecutive nodes (trapezoidal), nodes and midpoints apart
 // (Hermite-Simpson), nodes at one position of their interval (Radau).
 TEST(NodeBatching, SharedMapBatchesOnUniformMeshes) {
-  const bench::Quadrotor q;
+  const tide::testing::Quadrotor q;
   expect_batched_equals_unbatched(q, Method::Trapezoidal, Mesh::uniform(42));
   expect_batched_equals_unbatched(q, Method::HermiteSimpson, Mesh::uniform(21));
   expect_batched_equals_unbatched(q, Method::Radau, Mesh::uniform(9, 4), false);
-  const Batched<bench::Quadrotor> problem{q};
-  tide::nlp::TranscribedNlp<Batched<bench::Quadrotor>> nlp(problem, Method::Trapezoidal,
+  const Batched<tide::testing::Quadrotor> problem{q};
+  tide::nlp::TranscribedNlp<Batched<tide::testing::Quadrotor>> nlp(problem, Method::Trapezoidal,
                                                            Mesh::uniform(42), q.guess());
   // The 41 interior nodes: ten batches stored interleaved, which read one map, and the last
   // one in a batch with the end nodes.

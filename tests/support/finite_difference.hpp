@@ -288,4 +288,18 @@ template <class Derived>
   return matches_fd(actual, fd.value, fd.tolerance);
 }
 
+/// Relative noise of derivatives lifted through an iterative solve (Newton to a relative
+/// residual of ~1e-13 instead of eps), which the derived tolerance above does not know about.
+constexpr double kSolveNoise = 1e-8;
+
+/// matches_fd with a relative floor of `noise` added to each entry's tolerance: for
+/// derivatives of a function computed by an iterative solve (catenary, BEM inflow).
+template <class Derived, class Fd>
+::testing::AssertionResult matches_fd_solved(const Eigen::MatrixBase<Derived>& actual, const Fd& fd,
+                                             double noise = kSolveNoise) {
+  const Eigen::MatrixXd value = fd.value;
+  const Eigen::MatrixXd tol = Eigen::MatrixXd(fd.tolerance) + noise * value.cwiseAbs();
+  return matches_fd(actual, value, tol);
+}
+
 }  // namespace tide::test

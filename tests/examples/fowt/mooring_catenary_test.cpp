@@ -16,27 +16,15 @@
 
 #include "support/finite_difference.hpp"
 #include "support/matchers.hpp"
+#include "support/random.hpp"
 
 namespace {
 
+using tide::test::matches_fd_solved;
+using tide::test::uniform01;
 using fowt::CatenaryRegime;
 using fowt::oc3_mooring_line;
 using ::testing::HasSubstr;
-
-/// Uniform double in [0, 1) from the standard-fixed mt19937_64 sequence.
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-// The lifted derivatives carry the Newton solve's rounding (relative residual ~1e-13 instead of
-// eps), which the derived FD tolerance of support/finite_difference.hpp does not know about: add
-// a relative floor of kSolveNoise to each entry's tolerance.
-constexpr double kSolveNoise = 1e-8;
-template <class Derived, class Fd>
-::testing::AssertionResult matches_fd_solved(const Eigen::MatrixBase<Derived>& actual, const Fd& fd,
-                                             double noise = kSolveNoise) {
-  const Eigen::MatrixXd value = fd.value;
-  const Eigen::MatrixXd tol = Eigen::MatrixXd(fd.tolerance) + noise * value.cwiseAbs();
-  return tide::test::matches_fd(actual, value, tol);
-}
 
 /// Fairlead position (l_h, h) of the elastic catenary with fairlead tension (H, V), by Simpson
 /// quadrature of dx/ds = H/T + H/EA, dz/ds = V(s)/T + V(s)/EA along the unstretched arc s

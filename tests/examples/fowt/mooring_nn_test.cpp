@@ -16,14 +16,14 @@
 #include "fowt/mooring_catenary.hpp"
 #include "support/finite_difference.hpp"
 #include "support/matchers.hpp"
+#include "support/random.hpp"
 
 namespace {
 
+using tide::test::uniform01;
 using D = tide::ad::Dual<double, 2>;
 using D2 = tide::ad::Dual2<2>;
 using ::testing::HasSubstr;
-
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 /// Rest tension of one line (catenary at the rest fairlead position; checked against the spec
 /// in mooring_catenary_test).

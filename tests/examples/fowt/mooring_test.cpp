@@ -17,9 +17,13 @@
 #include "fowt/cli_mooring.hpp"
 #include "support/finite_difference.hpp"
 #include "support/matchers.hpp"
+#include "support/random.hpp"
 
 namespace {
 
+using tide::test::kSolveNoise;
+using tide::test::matches_fd_solved;
+using tide::test::uniform01;
 using fowt::MooringModelKind;
 using ::testing::HasSubstr;
 using D3 = tide::ad::Dual<double, 3>;
@@ -27,20 +31,6 @@ using D23 = tide::ad::Dual2<3>;
 
 constexpr double kZ0 = -89.9155;  // platform CG at rest [m] (spec section 0)
 constexpr MooringModelKind kKinds[] = {MooringModelKind::Catenary, MooringModelKind::NeuralNetwork};
-
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-// The lifted derivatives carry the Newton solve's rounding (relative residual ~1e-13 instead of
-// eps), which the derived FD tolerance of support/finite_difference.hpp does not know about: add
-// a relative floor of kSolveNoise to each entry's tolerance.
-constexpr double kSolveNoise = 1e-8;
-template <class Derived, class Fd>
-::testing::AssertionResult matches_fd_solved(const Eigen::MatrixBase<Derived>& actual, const Fd& fd,
-                                             double noise = kSolveNoise) {
-  const Eigen::MatrixXd value = fd.value;
-  const Eigen::MatrixXd tol = Eigen::MatrixXd(fd.tolerance) + noise * value.cwiseAbs();
-  return tide::test::matches_fd(actual, value, tol);
-}
 
 // Spec b.4 rest values [C] are quoted to 4 figures; the brief asks for 1 %.
 constexpr double kRestTol = 0.01;

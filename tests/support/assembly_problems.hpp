@@ -1,10 +1,11 @@
-/// @file problems.hpp
-/// @brief The problems of the assembly benchmarks: a narrow one (cart-pole, 4 states,
-/// 1 control) and a wide one (quadrotor, 12 states, 4 controls), both written once as
-/// templates on the scalar, so that tide's duals, Eigen's AutoDiffScalar and ADOL-C's
-/// adouble all evaluate the same code.
+/// @file assembly_problems.hpp
+/// @brief A narrow problem (cart-pole, 4 states, 1 control) and a wide one (quadrotor,
+/// 12 states, 4 controls), both written once as templates on the scalar, so that tide's duals,
+/// Eigen's AutoDiffScalar and ADOL-C's adouble all evaluate the same code. The derivative
+/// battery and the node-batching tests prove their derivatives exact; the assembly benchmarks
+/// (benchmarks/assembly/) time the same problems.
 ///
-/// Layer: benchmarks (uses tide/core, tide/ocp). Model code only uses `+ - * /`, sin, cos
+/// Layer: tests/support (uses tide/core, tide/ocp). Model code only uses `+ - * /`, sin, cos
 /// and values stored into `T` (no `auto` on expressions), which every AD tool accepts.
 #pragma once
 
@@ -15,7 +16,7 @@
 #include "tide/ocp/problem.hpp"
 #include "tide/ocp/guess.hpp"
 
-namespace bench {
+namespace tide::testing {
 
 using tide::Vec;
 
@@ -156,4 +157,4 @@ struct Quadrotor {
   }
 };
 
-}  // namespace bench
+}  // namespace tide::testing
