@@ -1,28 +1,24 @@
 # Benchmarks (built only with -DTIDE_BUILD_BENCHMARKS=ON).
 #
-#   tide_benchmarks      one Google Benchmark executable from every benchmarks/bench_*.cpp
-#   <folder>/            every subfolder with a CMakeLists.txt (e.g. assembly/) is added as is
-#   tide_cmaes_vs_pagmo  tide's CMA-ES against pagmo2's cmaes in the same run (only if pagmo
-#                        is found: Debian's libpagmo-dev installs pagmo-config.cmake, which
-#                        find_package(Pagmo CONFIG) finds, and the imported target Pagmo::pagmo)
+#   tide_bench_mesh_refinement  overhead of automatic mesh refinement (bench_mesh_refinement.cpp)
+#   assembly/                   tide_bench_assembly, tide_bench_dual: derivative assembly against
+#                               its peers, dual-number throughput
+#   fowt/                       tide_bench_fowt: the FOWT inner loop (needs the examples)
+#   tide_cmaes_vs_pagmo         tide's CMA-ES against pagmo2's cmaes in the same run (only if pagmo
+#                               is found: Debian's libpagmo-dev installs pagmo-config.cmake, which
+#                               find_package(Pagmo CONFIG) finds, and the imported target Pagmo::pagmo)
 #
 # Results quoted in docs/benchmarks.md come with the command that produced them.
 
 find_package(Threads REQUIRED)
+find_package(benchmark REQUIRED)
 
-# --- Google Benchmark suite: add a file named bench_<topic>.cpp to extend it ---------------
-file(GLOB tide_benchmark_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-if(tide_benchmark_sources)
-  find_package(benchmark REQUIRED)
-  add_executable(tide_benchmarks ${tide_benchmark_sources})
-  target_link_libraries(tide_benchmarks PRIVATE tide::tide benchmark::benchmark benchmark::benchmark_main
-                        Threads::Threads tide_project_warnings)
-  if(TARGET tide::ipopt)
-    target_link_libraries(tide_benchmarks PRIVATE tide::ipopt)
-  endif()
-  target_include_directories(tide_benchmarks PRIVATE ${PROJECT_SOURCE_DIR})
-else()
-  message(STATUS "tide benchmarks: no benchmarks/bench_*.cpp yet, target tide_benchmarks not created")
+# --- mesh refinement on the hypersensitive problem (solves with Ipopt) -----------------------
+if(TARGET tide::ipopt)
+  add_executable(tide_bench_mesh_refinement ${CMAKE_CURRENT_SOURCE_DIR}/bench_mesh_refinement.cpp)
+  target_link_libraries(tide_bench_mesh_refinement PRIVATE tide::ipopt benchmark::benchmark
+                        benchmark::benchmark_main Threads::Threads tide_project_warnings)
+  target_include_directories(tide_bench_mesh_refinement PRIVATE ${PROJECT_SOURCE_DIR})
 endif()
 
 # --- CMA-ES against pagmo2 (benchmark-only dependency) -------------------------------------
@@ -37,12 +33,5 @@ else()
                   "is not built. Install it with `apt-get install -y libpagmo-dev` (Debian) and re-run cmake.")
 endif()
 
-# --- benchmark families in their own folders (e.g. assembly/): each folder with a CMakeLists.txt
-file(GLOB tide_benchmark_children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
-     ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT tide_benchmark_children)
-foreach(child ${tide_benchmark_children})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
-    add_subdirectory(${child})
-  endif()
-endforeach()
+add_subdirectory(assembly)
+add_subdirectory(fowt)

@@ -1,4 +1,4 @@
 add_subdirectory(classic)
-if(TIDE_WITH_IPOPT AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fowt/CMakeLists.txt)
+if(TIDE_WITH_IPOPT)
   add_subdirectory(fowt)
 endif()

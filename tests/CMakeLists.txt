@@ -10,7 +10,7 @@ set(TIDE_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 function(tide_add_test_folder folder)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   if(NOT sources)
-    return()
+    message(FATAL_ERROR "tests/${folder}/ has no *_test.cpp: remove its tide_add_test_folder line")
   endif()
   string(REPLACE "/" "_" target_suffix ${folder})
   set(target tide_${target_suffix}_tests)

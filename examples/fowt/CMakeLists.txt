@@ -24,10 +24,8 @@ target_compile_definitions(fowt_lib INTERFACE
   FOWT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 file(GLOB fowt_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-if(fowt_cli_sources)
-  add_executable(fowt ${fowt_cli_sources})
-  target_link_libraries(fowt PRIVATE fowt_lib tide_project_warnings)
-endif()
+add_executable(fowt ${fowt_cli_sources})
+target_link_libraries(fowt PRIVATE fowt_lib tide_project_warnings)
 
 file(GLOB fowt_tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
 foreach(source ${fowt_tool_sources})
