@@ -1,6 +1,7 @@
 /// @file scalar_traits.hpp
 /// @brief `ScalarTraits<T>`: what code generic over tide's scalars may ask of one: its
-///        derivative order, its width, how to seed input i, and its double value.
+///        derivative order, its width, how to seed input i, and its value (a double; four
+///        lanes for Dual<Pack4, N>). `ad::value(x)` gives the same double for every scalar.
 ///
 /// Layer: ad (uses ad/dual.hpp, ad/pack.hpp, ad/sym_dual2.hpp, ad/tape.hpp, ad/sparsity.hpp).
 ///
@@ -43,6 +44,7 @@ struct ScalarTraits {
   static constexpr int order = 0;  ///< highest derivative the scalar carries exactly
   static constexpr int width = 0;  ///< number of inputs it differentiates along
   static constexpr T seed(double v, int) { return static_cast<T>(v); }
+  static constexpr double value(T x) { return static_cast<double>(x); }
 };
 
 template <int N>
@@ -50,6 +52,7 @@ struct ScalarTraits<Dual<double, N>> {
   static constexpr int order = 1;
   static constexpr int width = N;
   static constexpr Dual<double, N> seed(double v, int i) { return Dual<double, N>(v, i); }
+  static constexpr double value(const Dual<double, N>& x) { return x.a; }
 };
 
 template <int N>
@@ -57,6 +60,7 @@ struct ScalarTraits<Dual<Pack4, N>> {
   static constexpr int order = 1;
   static constexpr int width = N;
   static Dual<Pack4, N> seed(double v, int i) { return Dual<Pack4, N>(Pack4(v), i); }
+  static Pack4 value(const Dual<Pack4, N>& x) { return x.a; }  ///< one value per lane
 };
 
 template <int N>
@@ -64,6 +68,7 @@ struct ScalarTraits<Dual<Dual<double, N>, N>> {
   static constexpr int order = 2;
   static constexpr int width = N;
   static constexpr Dual2<N> seed(double v, int i) { return Dual2<N>(Dual<double, N>(v, i), i); }
+  static constexpr double value(const Dual2<N>& x) { return x.a.a; }
 };
 
 template <int N>
@@ -71,6 +76,7 @@ struct ScalarTraits<SymDual2<N>> {
   static constexpr int order = 2;
   static constexpr int width = N;
   static constexpr SymDual2<N> seed(double v, int i) { return SymDual2<N>(v, i); }
+  static constexpr double value(const SymDual2<N>& x) { return x.a; }
 };
 
 template <int N>
@@ -78,6 +84,7 @@ struct ScalarTraits<Taped<N>> {
   static constexpr int order = 2;
   static constexpr int width = N;
   // No seed: an input is recorded on a tape, Tape<N>::input(value, i).
+  static constexpr double value(const Taped<N>& x) { return x.v.a; }
 };
 
 template <int N>
@@ -85,6 +92,7 @@ struct ScalarTraits<SparsityScalar<N>> {
   static constexpr int order = 2;
   static constexpr int width = N;
   static SparsityScalar<N> seed(double v, int i) { return SparsityScalar<N>::variable(v, i); }
+  static double value(const SparsityScalar<N>& x) { return x.value(); }
 };
 
 /// Highest derivative order T carries exactly: 0 (double), 1 (first-order duals), 2.

@@ -3,7 +3,10 @@
 /// cumulative step-size adaptation, lazy eigendecomposition, box bounds by a
 /// smooth transform, IPOP restarts, uncertainty handling, exact save/restore.
 ///
-/// Layer: cmaes (depends on core/error.hpp, Eigen and the sibling headers).
+/// Layer: cmaes (depends on core/error.hpp, Eigen and the sibling headers). This header holds
+/// the class, ask/tell, sampling and selection; the strategy parameters and the update are in
+/// adaptation.hpp, uncertainty handling in noise.hpp, the termination criteria in
+/// termination.hpp, save/restore in saved_state.hpp (all included at the end).
 ///
 /// The algorithm is the one summarised in N. Hansen, "The CMA Evolution
 /// Strategy: A Tutorial", arXiv:1604.00772 (2016), Section 4 and Appendix A,
@@ -53,6 +56,10 @@ inline void handle_uncertainty(Optimizer& es, const std::vector<double>& f,
 inline Termination run_end_reason(const Optimizer& es, const std::vector<double>& f);  // termination.hpp
 inline bool stagnated(const Optimizer& es);                       // termination.hpp
 inline std::string save_state(const Optimizer& es);               // saved_state.hpp
+inline void set_population(Optimizer& es, int lambda);            // adaptation.hpp
+inline void update(Optimizer& es, const std::vector<int>& order,
+                   const std::vector<double>& f);                 // adaptation.hpp
+inline void decompose(Optimizer& es);                             // adaptation.hpp
 inline Optimizer restore_state(std::string_view text);            // saved_state.hpp
 }  // namespace detail
 
@@ -79,7 +86,7 @@ class Optimizer {
       options_.max_evaluations =
           static_cast<std::int64_t>(1000.0 * np5 * np5 / std::sqrt(static_cast<double>(lambda_)));
     }
-    set_population(lambda_);
+    detail::set_population(*this, lambda_);
     start_run();
   }
 
@@ -146,7 +153,7 @@ class Optimizer {
       ++consecutive_failed_;
     } else {
       consecutive_failed_ = 0;
-      update(order, f);
+      detail::update(*this, order, f);
       if (options_.noise.enabled && pending_reevaluations_ > 0) detail::handle_uncertainty(*this, f, f_re);
     }
     ++run_generation_;
@@ -239,42 +246,9 @@ class Optimizer {
   friend bool detail::stagnated(const Optimizer&);
   friend std::string detail::save_state(const Optimizer&);
   friend Optimizer detail::restore_state(std::string_view);
-
-  // --- strategy parameters (tutorial Appendix A) ---------------------------
-  void set_population(int lambda) {
-    lambda_ = lambda;
-    const double n = static_cast<double>(n_);
-    const double lam = static_cast<double>(lambda);
-    mu_ = lambda / 2;
-    Eigen::VectorXd wp(lambda);
-    for (int i = 0; i < lambda; ++i) wp[i] = std::log((lam + 1.0) / 2.0) - std::log(static_cast<double>(i + 1));
-    const double sum_pos = wp.head(mu_).sum();
-    mueff_ = sum_pos * sum_pos / wp.head(mu_).squaredNorm();
-    const int n_neg = lambda - mu_;
-    const double sum_neg = -wp.tail(n_neg).sum();
-    const double mueff_neg = sum_neg > 0.0 ? sum_neg * sum_neg / wp.tail(n_neg).squaredNorm() : 0.0;
-    constexpr double alpha_cov = 2.0;
-    c1_ = alpha_cov / ((n + 1.3) * (n + 1.3) + mueff_);
-    cmu_ = std::min(1.0 - c1_, alpha_cov * (mueff_ - 2.0 + 1.0 / mueff_) / ((n + 2.0) * (n + 2.0) + alpha_cov * mueff_ / 2.0));
-    cc_ = (4.0 + mueff_ / n) / (n + 4.0 + 2.0 * mueff_ / n);
-    cs_ = (mueff_ + 2.0) / (n + mueff_ + 5.0);
-    damps_ = 1.0 + 2.0 * std::max(0.0, std::sqrt((mueff_ - 1.0) / (n + 1.0)) - 1.0) + cs_;
-    chi_n_ = std::sqrt(n) * (1.0 - 1.0 / (4.0 * n) + 1.0 / (21.0 * n * n));
-    weights_.resize(lambda);
-    weights_.head(mu_) = wp.head(mu_) / sum_pos;
-    weights_.tail(n_neg).setZero();
-    if (options_.active && sum_neg > 0.0 && cmu_ > 0.0) {
-      const double alpha_mu = 1.0 + c1_ / cmu_;
-      const double alpha_mueff = 1.0 + 2.0 * mueff_neg / (mueff_ + 2.0);
-      const double alpha_posdef = (1.0 - c1_ - cmu_) / (n * cmu_);
-      const double alpha = std::max(0.0, std::min({alpha_mu, alpha_mueff, alpha_posdef}));
-      weights_.tail(n_neg) = alpha * wp.tail(n_neg) / sum_neg;
-    }
-    eigen_interval_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(1.0 / (10.0 * n * (c1_ + cmu_)))));
-    hist_length_ = 10 + static_cast<std::size_t>(std::ceil(30.0 * n / lam));
-    Z_.resize(n_, lambda);
-    Y_.resize(n_, lambda);
-  }
+  friend void detail::set_population(Optimizer&, int);
+  friend void detail::update(Optimizer&, const std::vector<int>&, const std::vector<double>&);
+  friend void detail::decompose(Optimizer&);
 
   void start_run() {
     mean_ = x0_genotype_;
@@ -339,79 +313,6 @@ class Optimizer {
     batch_valid_ = true;
   }
 
-  /// Mean, paths, covariance and step size (T.41-47), then the lazy eigensystem.
-  void update(const std::vector<int>& order, const std::vector<double>& f) {
-    const double n = static_cast<double>(n_);
-    // Weights by original column index (the sorting is the selection).
-    Eigen::VectorXd w_col = Eigen::VectorXd::Zero(lambda_);
-    Eigen::VectorXd w_pos = Eigen::VectorXd::Zero(lambda_);
-    for (int r = 0; r < lambda_; ++r) {
-      const int i = order[static_cast<std::size_t>(r)];
-      const double w = weights_[r];
-      if (w >= 0.0) {
-        w_col[i] = w;
-        w_pos[i] = w;
-      } else {
-        // (T.46): negative weights are rescaled by n / |C^-1/2 y|^2 = n / |z|^2.
-        w_col[i] = w * n / std::max(Z_.col(i).squaredNorm(), 1e-300);
-      }
-    }
-    const Eigen::VectorXd y_w = Y_ * w_pos;
-    const Eigen::VectorXd z_w = Z_ * w_pos;
-    mean_.noalias() += sigma_ * y_w;  // c_m = 1
-    ps_ = (1.0 - cs_) * ps_ + std::sqrt(cs_ * (2.0 - cs_) * mueff_) * (B_ * z_w);
-    const double g1 = static_cast<double>(run_generation_ + 1);
-    const double ps_norm = ps_.norm();
-    const bool h_sigma =
-        ps_norm / std::sqrt(1.0 - std::pow(1.0 - cs_, 2.0 * g1)) < (1.4 + 2.0 / (n + 1.0)) * chi_n_;
-    pc_ = (1.0 - cc_) * pc_;
-    if (h_sigma) pc_.noalias() += std::sqrt(cc_ * (2.0 - cc_) * mueff_) * y_w;
-    const double delta_h = h_sigma ? 0.0 : cc_ * (2.0 - cc_);
-    C_ *= 1.0 + c1_ * delta_h - c1_ - cmu_ * weights_.sum();
-    C_.noalias() += c1_ * pc_ * pc_.transpose();
-    C_.noalias() += cmu_ * (Y_ * w_col.asDiagonal()) * Y_.transpose();
-    sigma_ *= std::exp(std::min(1.0, cs_ / damps_ * (ps_norm / chi_n_ - 1.0)));
-    if (run_generation_ + 1 - eigen_generation_ >= eigen_interval_) {
-      decompose();
-      eigen_generation_ = run_generation_ + 1;
-    }
-    // Histories for TolFun and Stagnation.
-    const double best = f[static_cast<std::size_t>(order.front())];
-    const double med = f[static_cast<std::size_t>(order[static_cast<std::size_t>(lambda_ / 2)])];
-    hist_best_.push_back(best);
-    if (hist_best_.size() > hist_length_) hist_best_.erase(hist_best_.begin());
-    stag_best_.push_back(best);
-    stag_median_.push_back(med);
-    if (stag_best_.size() > stagnation_cap) {
-      stag_best_.erase(stag_best_.begin());
-      stag_median_.erase(stag_median_.begin());
-    }
-  }
-
-  void decompose() {
-    C_ = (0.5 * (C_ + C_.transpose())).eval();
-    solver_.compute(C_, Eigen::ComputeEigenvectors);
-    if (solver_.info() != Eigen::Success || !solver_.eigenvalues().allFinite() ||
-        !solver_.eigenvectors().allFinite()) {
-      decomposition_failed_ = true;  // keep the last good B, D; ends the run (ConditionCov)
-      return;
-    }
-    Eigen::VectorXd ev = solver_.eigenvalues();
-    const double lo = ev.minCoeff();
-    const double hi = ev.maxCoeff();
-    if (hi <= 0.0) {
-      decomposition_failed_ = true;
-      return;
-    }
-    if (lo <= 0.0) {  // restore positive definiteness by a diagonal shift (as pycma)
-      const double shift = -lo + 1e-14 * hi;
-      C_.diagonal().array() += shift;
-      ev.array() += shift;
-    }
-    B_ = solver_.eigenvectors();
-    D_ = ev.cwiseSqrt();
-  }
-
   // --- termination -----------------------------------------------------------
   void check_termination(const std::vector<double>& f) {
     Termination reason = Termination::None;
@@ -429,7 +330,7 @@ class Optimizer {
     if (!final_reason && restarts_ < options_.restarts.max_restarts) {
       ++restarts_;
       const double next = std::round(static_cast<double>(lambda_) * options_.restarts.population_factor);
-      set_population(std::max(lambda_, static_cast<int>(std::min(next, 1e8))));
+      detail::set_population(*this, std::max(lambda_, static_cast<int>(std::min(next, 1e8))));
       start_run();
       return;
     }
@@ -486,6 +387,7 @@ class Optimizer {
 }  // namespace tide::cmaes
 
 // The parts declared above (each header includes this one first).
+#include "tide/cmaes/adaptation.hpp"
 #include "tide/cmaes/noise.hpp"
 #include "tide/cmaes/saved_state.hpp"
 #include "tide/cmaes/termination.hpp"

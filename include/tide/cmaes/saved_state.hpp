@@ -147,7 +147,7 @@ inline Optimizer restore_state(std::string_view text) {
   const std::int64_t n = es.n_;
   r.expect_key("lambda");
   es.lambda_ = static_cast<int>(r.integer(2, StateReader::max_count));
-  es.set_population(es.lambda_);
+  set_population(es, es.lambda_);
   r.expect_key("run_generation"); es.run_generation_ = r.integer(0, big);
   r.expect_key("eigen_generation"); es.eigen_generation_ = r.integer(0, big);
   r.expect_key("generations"); es.generations_ = r.integer(0, big);
