@@ -68,8 +68,7 @@ SymDual2<N> log10(const SymDual2<N>& x) {
 // pow(x, p) for a number p: p == 0 the constant 1, p == 1 x itself; otherwise
 // a^p, p a^(p-1), p (p-1) a^(p-2) (at a = 0 the non-finite partials keep zero directions 0).
 template <int N, class S>
-  requires std::is_arithmetic_v<S>
-SymDual2<N> pow(const SymDual2<N>& x, S p) {
+requires std::is_arithmetic_v<S> SymDual2<N> pow(const SymDual2<N>& x, S p) {
   const double q = static_cast<double>(p);
   if (q == 0.0) return SymDual2<N>(1.0);
   if (q == 1.0) return x;
@@ -81,8 +80,7 @@ SymDual2<N> pow(const SymDual2<N>& x, S p) {
 // constant 0; f < 0 and y integer: NaN along the directions y depends on; otherwise
 // f^y, f^y log f, f^y log^2 f.
 template <int N, class S>
-  requires std::is_arithmetic_v<S>
-SymDual2<N> pow(S base, const SymDual2<N>& y) {
+requires std::is_arithmetic_v<S> SymDual2<N> pow(S base, const SymDual2<N>& y) {
   const double f = static_cast<double>(base);
   if (f == 0.0 && y.a > 0.0) return SymDual2<N>(0.0);
   const double p = std::pow(f, y.a);
@@ -163,15 +161,13 @@ SymDual2<N> atan2(const SymDual2<N>& y, const SymDual2<N>& x) {
                             (a * a - b * b) * inv2, 2.0 * a * b * inv2, y, x);
 }
 template <int N, class S>
-  requires std::is_arithmetic_v<S>
-SymDual2<N> atan2(const SymDual2<N>& y, S x) {
+requires std::is_arithmetic_v<S> SymDual2<N> atan2(const SymDual2<N>& y, S x) {
   const double a = y.a, b = static_cast<double>(x);
   const double inv = 1.0 / (a * a + b * b);
   return detail::sym_unary(std::atan2(a, b), b * inv, -2.0 * a * b * inv * inv, y);
 }
 template <int N, class S>
-  requires std::is_arithmetic_v<S>
-SymDual2<N> atan2(S y, const SymDual2<N>& x) {
+requires std::is_arithmetic_v<S> SymDual2<N> atan2(S y, const SymDual2<N>& x) {
   const double a = static_cast<double>(y), b = x.a;
   const double inv = 1.0 / (a * a + b * b);
   return detail::sym_unary(std::atan2(a, b), -a * inv, 2.0 * a * b * inv * inv, x);
@@ -254,8 +250,7 @@ SymDual2<N> hypot(const SymDual2<N>& x, const SymDual2<N>& y) {
   return detail::sym_binary(h, a * inv, b * inv, b * b * inv3, -a * b * inv3, a * a * inv3, x, y);
 }
 template <int N, class S>
-  requires std::is_arithmetic_v<S>
-SymDual2<N> hypot(const SymDual2<N>& x, S y) {
+requires std::is_arithmetic_v<S> SymDual2<N> hypot(const SymDual2<N>& x, S y) {
   const double a = x.a, b = static_cast<double>(y);
   const double h = std::hypot(a, b);
   if (h == 0.0) return SymDual2<N>(0.0);
@@ -263,8 +258,7 @@ SymDual2<N> hypot(const SymDual2<N>& x, S y) {
   return detail::sym_unary(h, a * inv, b * b * inv * inv * inv, x);
 }
 template <int N, class S>
-  requires std::is_arithmetic_v<S>
-SymDual2<N> hypot(S x, const SymDual2<N>& y) {
+requires std::is_arithmetic_v<S> SymDual2<N> hypot(S x, const SymDual2<N>& y) {
   return hypot(y, x);
 }
 
@@ -274,13 +268,11 @@ SymDual2<N> max(const SymDual2<N>& x, const SymDual2<N>& y) {
   return (x < y) ? y : x;
 }
 template <int N, class S>
-  requires std::is_arithmetic_v<S>
-SymDual2<N> max(const SymDual2<N>& x, S s) {
+requires std::is_arithmetic_v<S> SymDual2<N> max(const SymDual2<N>& x, S s) {
   return (x < static_cast<double>(s)) ? SymDual2<N>(s) : x;
 }
 template <int N, class S>
-  requires std::is_arithmetic_v<S>
-SymDual2<N> max(S s, const SymDual2<N>& y) {
+requires std::is_arithmetic_v<S> SymDual2<N> max(S s, const SymDual2<N>& y) {
   return (static_cast<double>(s) < y) ? y : SymDual2<N>(s);
 }
 template <int N>
@@ -288,13 +280,11 @@ SymDual2<N> min(const SymDual2<N>& x, const SymDual2<N>& y) {
   return (y < x) ? y : x;
 }
 template <int N, class S>
-  requires std::is_arithmetic_v<S>
-SymDual2<N> min(const SymDual2<N>& x, S s) {
+requires std::is_arithmetic_v<S> SymDual2<N> min(const SymDual2<N>& x, S s) {
   return (static_cast<double>(s) < x) ? SymDual2<N>(s) : x;
 }
 template <int N, class S>
-  requires std::is_arithmetic_v<S>
-SymDual2<N> min(S s, const SymDual2<N>& y) {
+requires std::is_arithmetic_v<S> SymDual2<N> min(S s, const SymDual2<N>& y) {
   return (y < static_cast<double>(s)) ? y : SymDual2<N>(s);
 }
 

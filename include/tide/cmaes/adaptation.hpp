@@ -26,7 +26,8 @@ inline void set_population(Optimizer& es, int lambda) {
   const double lam = static_cast<double>(lambda);
   es.mu_ = lambda / 2;
   Eigen::VectorXd wp(lambda);
-  for (int i = 0; i < lambda; ++i) wp[i] = std::log((lam + 1.0) / 2.0) - std::log(static_cast<double>(i + 1));
+  for (int i = 0; i < lambda; ++i)
+    wp[i] = std::log((lam + 1.0) / 2.0) - std::log(static_cast<double>(i + 1));
   const double sum_pos = wp.head(es.mu_).sum();
   es.mueff_ = sum_pos * sum_pos / wp.head(es.mu_).squaredNorm();
   const int n_neg = lambda - es.mu_;
@@ -34,7 +35,8 @@ inline void set_population(Optimizer& es, int lambda) {
   const double mueff_neg = sum_neg > 0.0 ? sum_neg * sum_neg / wp.tail(n_neg).squaredNorm() : 0.0;
   constexpr double alpha_cov = 2.0;
   es.c1_ = alpha_cov / ((n + 1.3) * (n + 1.3) + es.mueff_);
-  es.cmu_ = std::min(1.0 - es.c1_, alpha_cov * (es.mueff_ - 2.0 + 1.0 / es.mueff_) / ((n + 2.0) * (n + 2.0) + alpha_cov * es.mueff_ / 2.0));
+  es.cmu_ = std::min(1.0 - es.c1_, alpha_cov * (es.mueff_ - 2.0 + 1.0 / es.mueff_) /
+                                       ((n + 2.0) * (n + 2.0) + alpha_cov * es.mueff_ / 2.0));
   es.cc_ = (4.0 + es.mueff_ / n) / (n + 4.0 + 2.0 * es.mueff_ / n);
   es.cs_ = (es.mueff_ + 2.0) / (n + es.mueff_ + 5.0);
   es.damps_ = 1.0 + 2.0 * std::max(0.0, std::sqrt((es.mueff_ - 1.0) / (n + 1.0)) - 1.0) + es.cs_;
@@ -49,7 +51,8 @@ inline void set_population(Optimizer& es, int lambda) {
     const double alpha = std::max(0.0, std::min({alpha_mu, alpha_mueff, alpha_posdef}));
     es.weights_.tail(n_neg) = alpha * wp.tail(n_neg) / sum_neg;
   }
-  es.eigen_interval_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(1.0 / (10.0 * n * (es.c1_ + es.cmu_)))));
+  es.eigen_interval_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(
+                                                     1.0 / (10.0 * n * (es.c1_ + es.cmu_)))));
   es.hist_length_ = 10 + static_cast<std::size_t>(std::ceil(30.0 * n / lam));
   es.Z_.resize(es.n_, lambda);
   es.Y_.resize(es.n_, lambda);
@@ -78,8 +81,8 @@ inline void update(Optimizer& es, const std::vector<int>& order, const std::vect
   es.ps_ = (1.0 - es.cs_) * es.ps_ + std::sqrt(es.cs_ * (2.0 - es.cs_) * es.mueff_) * (es.B_ * z_w);
   const double g1 = static_cast<double>(es.run_generation_ + 1);
   const double ps_norm = es.ps_.norm();
-  const bool h_sigma =
-      ps_norm / std::sqrt(1.0 - std::pow(1.0 - es.cs_, 2.0 * g1)) < (1.4 + 2.0 / (n + 1.0)) * es.chi_n_;
+  const bool h_sigma = ps_norm / std::sqrt(1.0 - std::pow(1.0 - es.cs_, 2.0 * g1)) <
+                       (1.4 + 2.0 / (n + 1.0)) * es.chi_n_;
   es.pc_ = (1.0 - es.cc_) * es.pc_;
   if (h_sigma) es.pc_.noalias() += std::sqrt(es.cc_ * (2.0 - es.cc_) * es.mueff_) * y_w;
   const double delta_h = h_sigma ? 0.0 : es.cc_ * (2.0 - es.cc_);

@@ -42,7 +42,8 @@ inline void handle_uncertainty(Optimizer& es, const std::vector<double>& f,
   std::vector<double> dist(L - 1);
   auto limit = [&](int ra, int rb) {
     const int centre = ra + 1 - (ra > rb ? 1 : 0);
-    for (std::size_t r = 1; r < L; ++r) dist[r - 1] = std::abs(static_cast<double>(static_cast<int>(r) - centre));
+    for (std::size_t r = 1; r < L; ++r)
+      dist[r - 1] = std::abs(static_cast<double>(static_cast<int>(r) - centre));
     std::sort(dist.begin(), dist.end());
     return detail::percentile_sorted(dist, theta * 50.0);
   };
@@ -58,9 +59,11 @@ inline void handle_uncertainty(Optimizer& es, const std::vector<double>& f,
   s /= static_cast<double>(es.pending_reevaluations_);
   es.noise_s_ += es.options_.noise.cumulation * (s - es.noise_s_);
   const double n = static_cast<double>(es.n_);
-  const double alpha_sigma = es.options_.noise.alpha_sigma > 0.0 ? es.options_.noise.alpha_sigma : 1.0 + 2.0 / (n + 10.0);
-  const double alpha_evals =
-      es.options_.noise.alpha_evaluations > 0.0 ? es.options_.noise.alpha_evaluations : 1.0 + 2.0 / (n + 10.0);
+  const double alpha_sigma = es.options_.noise.alpha_sigma > 0.0 ? es.options_.noise.alpha_sigma
+                                                                 : 1.0 + 2.0 / (n + 10.0);
+  const double alpha_evals = es.options_.noise.alpha_evaluations > 0.0
+                                 ? es.options_.noise.alpha_evaluations
+                                 : 1.0 + 2.0 / (n + 10.0);
   const double max_evals = static_cast<double>(es.options_.noise.max_evaluations_per_solution);
   if (es.noise_s_ > 0.0) {
     es.noise_evaluations_ = std::min(es.noise_evaluations_ * alpha_evals, max_evals);

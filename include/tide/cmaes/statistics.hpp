@@ -36,6 +36,8 @@ inline double percentile_sorted(const std::vector<double>& sorted, double p) {
 }
 
 /// A failed value (NaN, +inf, -inf) ranks after every finite one.
-inline double rank_key(double v) { return std::isfinite(v) ? v : std::numeric_limits<double>::infinity(); }
+inline double rank_key(double v) {
+  return std::isfinite(v) ? v : std::numeric_limits<double>::infinity();
+}
 
 }  // namespace tide::cmaes::detail

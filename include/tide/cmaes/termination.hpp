@@ -23,8 +23,10 @@ namespace tide::cmaes::detail {
 /// best and of the median values are no better than those of the oldest 30%.
 inline bool stagnated(const Optimizer& es) {
   const double g = static_cast<double>(es.run_generation_);
-  const double min_len = 120.0 + 30.0 * static_cast<double>(es.n_) / static_cast<double>(es.lambda_);
-  const auto window = static_cast<std::size_t>(std::min(std::max(min_len, 0.2 * g), static_cast<double>(Optimizer::stagnation_cap)));
+  const double min_len = 120.0 +
+                         30.0 * static_cast<double>(es.n_) / static_cast<double>(es.lambda_);
+  const auto window = static_cast<std::size_t>(
+      std::min(std::max(min_len, 0.2 * g), static_cast<double>(Optimizer::stagnation_cap)));
   if (es.stag_best_.size() < window || window < 10) return false;
   const std::size_t part = static_cast<std::size_t>(0.3 * static_cast<double>(window));
   auto compare = [&](const std::vector<double>& h) {
@@ -36,7 +38,6 @@ inline bool stagnated(const Optimizer& es) {
   };
   return compare(es.stag_best_) && compare(es.stag_median_);
 }
-
 
 /// Why the current run ends after a generation with values f (Termination::None: it goes on);
 /// the tests of Appendix B.3 (see Options), in a fixed order.
@@ -52,29 +53,34 @@ inline Termination run_end_reason(const Optimizer& es, const std::vector<double>
     int finite = 0;
     for (double v : f)
       if (std::isfinite(v)) flo = std::min(flo, v), fhi = std::max(fhi, v), ++finite;
-    if (finite >= std::max(1, es.lambda_ / 2) && *hi - *lo < es.options_.tol_fun && fhi - flo < es.options_.tol_fun)
+    if (finite >= std::max(1, es.lambda_ / 2) && *hi - *lo < es.options_.tol_fun &&
+        fhi - flo < es.options_.tol_fun)
       return Termination::TolFun;
   }
   if (es.options_.tol_x > 0.0) {
     bool small = true;
     for (int i = 0; i < es.n_ && small; ++i)
-      small = es.sigma_ * std::sqrt(es.C_(i, i)) < es.options_.tol_x && es.sigma_ * std::abs(es.pc_[i]) < es.options_.tol_x;
+      small = es.sigma_ * std::sqrt(es.C_(i, i)) < es.options_.tol_x &&
+              es.sigma_ * std::abs(es.pc_[i]) < es.options_.tol_x;
     if (small) return Termination::TolX;
   }
   if (es.options_.no_effect) {
     const int axis = static_cast<int>(es.run_generation_ % es.n_);
     const double step = 0.1 * es.sigma_ * es.D_[axis];
     bool unchanged = true;
-    for (int i = 0; i < es.n_ && unchanged; ++i) unchanged = es.mean_[i] + step * es.B_(i, axis) == es.mean_[i];
+    for (int i = 0; i < es.n_ && unchanged; ++i)
+      unchanged = es.mean_[i] + step * es.B_(i, axis) == es.mean_[i];
     if (unchanged) return Termination::NoEffectAxis;
     for (int i = 0; i < es.n_; ++i)
-      if (es.mean_[i] + 0.2 * es.sigma_ * std::sqrt(es.C_(i, i)) == es.mean_[i]) return Termination::NoEffectCoord;
+      if (es.mean_[i] + 0.2 * es.sigma_ * std::sqrt(es.C_(i, i)) == es.mean_[i])
+        return Termination::NoEffectCoord;
   }
   const double d_max = es.D_.maxCoeff();
   const double d_min = es.D_.minCoeff();
   if (es.options_.tol_condition > 0.0 && d_max * d_max > es.options_.tol_condition * d_min * d_min)
     return Termination::ConditionCov;
-  if (es.options_.tol_up_sigma > 0.0 && es.sigma_ * d_max > es.options_.tol_up_sigma * es.options_.sigma0)
+  if (es.options_.tol_up_sigma > 0.0 &&
+      es.sigma_ * d_max > es.options_.tol_up_sigma * es.options_.sigma0)
     return Termination::TolUpSigma;
   if (es.options_.stagnation && stagnated(es)) return Termination::Stagnation;
   return Termination::None;

@@ -50,23 +50,23 @@ void validate_bounds(const ocp::Bounds<P>& bounds) {
     TIDE_CHECK(std::max(bounds.x_lower(k), bounds.x0_lower(k)) <=
                    std::min(bounds.x_upper(k), bounds.x0_upper(k)),
                BoundsError,
-               "bounds: initial state x0[" << k << "] bounds [" << bounds.x0_lower(k) << ", "
-                                           << bounds.x0_upper(k)
-                                           << "] do not intersect the state bounds ["
-                                           << bounds.x_lower(k) << ", " << bounds.x_upper(k) << "]");
+               "bounds: initial state x0["
+                   << k << "] bounds [" << bounds.x0_lower(k) << ", " << bounds.x0_upper(k)
+                   << "] do not intersect the state bounds [" << bounds.x_lower(k) << ", "
+                   << bounds.x_upper(k) << "]");
     TIDE_CHECK(std::max(bounds.x_lower(k), bounds.xf_lower(k)) <=
                    std::min(bounds.x_upper(k), bounds.xf_upper(k)),
                BoundsError,
-               "bounds: final state xf[" << k << "] bounds [" << bounds.xf_lower(k) << ", "
-                                         << bounds.xf_upper(k)
-                                         << "] do not intersect the state bounds ["
-                                         << bounds.x_lower(k) << ", " << bounds.x_upper(k) << "]");
+               "bounds: final state xf["
+                   << k << "] bounds [" << bounds.xf_lower(k) << ", " << bounds.xf_upper(k)
+                   << "] do not intersect the state bounds [" << bounds.x_lower(k) << ", "
+                   << bounds.x_upper(k) << "]");
   }
   if constexpr (nt == 0) {
     TIDE_CHECK(!bounds.initial_time_free() && !bounds.final_time_free(), BoundsError,
                "bounds: the problem declares fixed_horizon = true but t0 in ["
-                   << bounds.t0_lower << ", " << bounds.t0_upper << "], tf in ["
-                   << bounds.tf_lower << ", " << bounds.tf_upper
+                   << bounds.t0_lower << ", " << bounds.t0_upper << "], tf in [" << bounds.tf_lower
+                   << ", " << bounds.tf_upper
                    << "] are not both fixed; remove fixed_horizon or fix the times");
   }
   TIDE_CHECK(bounds.t0_upper < bounds.tf_lower ||
@@ -82,7 +82,8 @@ template <class P>
 void validate_scales(const ocp::Scales<P>& scales) {
   auto check_scale = [](double s, const char* what, int i) {
     TIDE_CHECK(std::isfinite(s) && s > 0, BoundsError,
-               "scales: " << what << "[" << i << "] = " << s << "; expected a positive finite scale");
+               "scales: " << what << "[" << i << "] = " << s
+                          << "; expected a positive finite scale");
   };
   for (int k = 0; k < P::nx; ++k) check_scale(scales.x(k), "state", k);
   for (int k = 0; k < P::nu; ++k) check_scale(scales.u(k), "control", k);
@@ -105,8 +106,7 @@ template <class P>
 NlpBounds lay_out_bounds(const ocp::Bounds<P>& bounds, const ocp::Scales<P>& scales,
                          const transcription::Layout& layout, const NodeTerms<P>& terms,
                          std::size_t defects) {
-  constexpr int nx = P::nx, nu = P::nu, np = ocp::np_of<P>, nc = ocp::nc_of<P>,
-                nb = ocp::nb_of<P>;
+  constexpr int nx = P::nx, nu = P::nu, np = ocp::np_of<P>, nc = ocp::nc_of<P>, nb = ocp::nb_of<P>;
   NlpBounds r;
   const auto n = static_cast<std::size_t>(layout.variables());
   r.var_scale.assign(n, 1.0);
@@ -175,12 +175,12 @@ std::vector<double> sample_guess(const ocp::Guess& guess, const ocp::Bounds<P>& 
                                  const transcription::Layout& layout, double t0_fixed,
                                  double tf_fixed) {
   constexpr int nx = P::nx, nu = P::nu, np = ocp::np_of<P>;
-  TIDE_CHECK(static_cast<bool>(guess.trajectory), SizeError,
-             "guess: no trajectory function; use Guess::linear, Guess::from_function or a solution");
+  TIDE_CHECK(
+      static_cast<bool>(guess.trajectory), SizeError,
+      "guess: no trajectory function; use Guess::linear, Guess::from_function or a solution");
   TIDE_CHECK(guess.p.size() == np, SizeError,
              "guess: parameter vector has " << guess.p.size() << " entries; expected np = " << np);
-  TIDE_CHECK(std::isfinite(guess.t0) && std::isfinite(guess.tf) && guess.tf > guess.t0,
-             BoundsError,
+  TIDE_CHECK(std::isfinite(guess.t0) && std::isfinite(guess.tf) && guess.tf > guess.t0, BoundsError,
              "guess: times t0 = " << guess.t0 << ", tf = " << guess.tf
                                   << "; expected finite times with tf > t0");
   const double t0 = bounds.initial_time_free() ? guess.t0 : t0_fixed;
@@ -195,9 +195,11 @@ std::vector<double> sample_guess(const ocp::Guess& guess, const ocp::Bounds<P>& 
     ug.setZero();
     guess.trajectory(tg, xg, ug);
     TIDE_CHECK(xg.size() == nx, SizeError,
-               "guess: state at t = " << tg << " has " << xg.size() << " entries; expected nx = " << nx);
+               "guess: state at t = " << tg << " has " << xg.size()
+                                      << " entries; expected nx = " << nx);
     TIDE_CHECK(ug.size() == nu, SizeError,
-               "guess: control at t = " << tg << " has " << ug.size() << " entries; expected nu = " << nu);
+               "guess: control at t = " << tg << " has " << ug.size()
+                                        << " entries; expected nu = " << nu);
     for (int k = 0; k < nx; ++k) initial[layout.x(pt) + k] = xg(k);
     if (layout.u(pt) >= 0)
       for (int k = 0; k < nu; ++k) initial[layout.u(pt) + k] = ug(k);
@@ -225,9 +227,9 @@ void check_finite_at_guess(const NodeTerms<P>& terms, const double* x) {
     terms.node_constraints(terms.tau(ci), out.data(), v);
     for (int o = 0; o < nout; ++o)
       TIDE_CHECK(std::isfinite(out[o]), NonFiniteError,
-                 (o < nx ? "dynamics" : "path") << " returned " << out[o] << " in component "
-                     << (o < nx ? o : o - nx) << " at node " << ci << " (t = "
-                     << t0 + terms.tau(ci) * (tf - t0)
+                 (o < nx ? "dynamics" : "path")
+                     << " returned " << out[o] << " in component " << (o < nx ? o : o - nx)
+                     << " at node " << ci << " (t = " << t0 + terms.tau(ci) * (tf - t0)
                      << " for a fixed horizon) of the initial guess; expected a finite value");
     if constexpr (ocp::HasRunningCostFor<P, double>) {
       const double c = terms.node_cost(terms.tau(ci), v);

@@ -51,8 +51,8 @@ struct NodeAssembly {
   std::vector<double> jacobian_constant;  ///< in storage order
   /// Entries from here on are written by no block: they take their constant (one copy).
   Index jac_constant_tail = 0;
-  std::vector<Index> hess_unwritten;             ///< Hessian entries no block writes (kept 0)
-  std::vector<std::array<int, 4>> jac_batches;   ///< batched Jacobian: lanes' nodes (-1: unused)
+  std::vector<Index> hess_unwritten;            ///< Hessian entries no block writes (kept 0)
+  std::vector<std::array<int, 4>> jac_batches;  ///< batched Jacobian: lanes' nodes (-1: unused)
   int jac_interleaved_nodes = 0;
   std::array<int, W> jac_colour{};  ///< colour of each node input, -1: not differentiated
   int jac_colours = 0, jac_width = W;
@@ -78,7 +78,8 @@ struct NodeAssembly {
         terms.load_node(x, ci, v, Terms::template seed_all<S>);
         terms.node_constraints(terms.tau(ci), out.data(), v);
         for (int o = 0; o < nout; ++o) local.add_output(o, out[o]);
-        if constexpr (ocp::HasRunningCostFor<P, double>) local.add_cost(terms.node_cost(terms.tau(ci), v));
+        if constexpr (ocp::HasRunningCostFor<P, double>)
+          local.add_cost(terms.node_cost(terms.tau(ci), v));
       }
       typename Terms::template Boundary<SB> vb;
       terms.load_boundary(x, vb, Terms::template seed_all<SB>);
@@ -104,8 +105,9 @@ struct NodeAssembly {
         for (int k = 0; k < nx; ++k)
           if (a != 0) entries.emplace_back(static_cast<Index>(e) * nx + k, layout.x(pt) + k);
     for (int ci = 0; ci < terms.count(); ++ci)
-      for_each_jacobian_entry(terms, local, ci,
-                              [&](int, int, Index r, Index c, double) { entries.emplace_back(r, c); });
+      for_each_jacobian_entry(terms, local, ci, [&](int, int, Index r, Index c, double) {
+        entries.emplace_back(r, c);
+      });
     for (int j = 0; j < nb; ++j)
       for (int a = 0; a < Wb; ++a)
         if (blocal.jacobian[j][a] && bg[a] >= 0) entries.emplace_back(terms.boundary_row(j), bg[a]);
@@ -123,7 +125,8 @@ struct NodeAssembly {
     for (int ci = 0; ci < terms.count(); ++ci)
       for (int a = 0; a < W; ++a)
         if (terms.node_globals(ci)[a] >= 0) used[a] = true;
-    const sparse::NodeJacobianColouring<W> colouring = sparse::colour_node_jacobian<W>(local.jacobian, used);
+    const sparse::NodeJacobianColouring<W> colouring =
+        sparse::colour_node_jacobian<W>(local.jacobian, used);
     jac_colour = colouring.colour;
     jac_colours = colouring.colours;
     jac_width = width_for<&node_widths<W>>(jac_colours);
@@ -165,8 +168,7 @@ struct NodeAssembly {
     grad_nodes.finish();
     grad_boundary.begin_term();
     for (int a = 0; a < Wb; ++a)
-      if (blocal.cost[a] && bg[a] >= 0)
-        grad_boundary.add(a, bg[a], scale[bg[a]] / objective_scale);
+      if (blocal.cost[a] && bg[a] >= 0) grad_boundary.add(a, bg[a], scale[bg[a]] / objective_scale);
     grad_boundary.finish();
 
     // Hessian of the Lagrangian, lower triangle, entries scaled by s_zi s_zj.
@@ -224,7 +226,8 @@ struct NodeAssembly {
     hess_nodes.finish();
     std::vector<unsigned char> written(static_cast<std::size_t>(hessian.nonzeros()), 0);
     hess_nodes.split_first_writes(written);
-    if constexpr (nb > 0 || ocp::HasTerminalCostFor<P, double>) hess_boundary.split_first_writes(written);
+    if constexpr (nb > 0 || ocp::HasTerminalCostFor<P, double>)
+      hess_boundary.split_first_writes(written);
     hess_unwritten.clear();
     for (Index k = 0; k < hessian.nonzeros(); ++k)
       if (!written[static_cast<std::size_t>(k)]) hess_unwritten.push_back(k);

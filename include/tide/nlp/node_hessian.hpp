@@ -20,7 +20,7 @@ namespace tide::nlp {
 
 /// How the Lagrangian Hessian blocks of the node terms are evaluated; both are exact.
 enum class NodeHessian {
-  SymmetricDual,     ///< one forward pass with SymDual2<Q>: O(Q^2) per operation
+  SymmetricDual,       ///< one forward pass with SymDual2<Q>: O(Q^2) per operation
   ForwardOverReverse,  ///< Taped<Q>: record, one reverse sweep; O(Q) per operation
 };
 
@@ -55,13 +55,15 @@ void node_hessians(const NodeTerms<P>& terms, const std::array<int, NodeTerms<P>
   NodeVars<P, H> vars;
   for (int ci = 0; ci < terms.count(); ++ci) {
     terms.node_multipliers(ci, lambda, row_scale, mu);
-    terms.load_node(x, ci, vars, [&](double v, int a) { return slot[a] >= 0 ? H(v, slot[a]) : H(v); });
+    terms.load_node(x, ci, vars,
+                    [&](double v, int a) { return slot[a] >= 0 ? H(v, slot[a]) : H(v); });
     terms.node_constraints(terms.tau(ci), out.data(), vars);
     H phi(0.0);
     for (int o = 0; o < nout; ++o)
       if (mu[o] != 0) add_scaled(phi, mu[o], out[o]);
     if constexpr (ocp::HasRunningCostFor<P, double>) {
-      if (sigma_u != 0) add_scaled(phi, sigma_u * terms.weight(ci), terms.node_cost(terms.tau(ci), vars));
+      if (sigma_u != 0)
+        add_scaled(phi, sigma_u * terms.weight(ci), terms.node_cost(terms.tau(ci), vars));
     }
     map.assign(ci, phi.hess.data(), values);
   }

@@ -32,7 +32,8 @@ void node_jacobian(const NodeTerms<P>& terms, const std::array<int, NodeTerms<P>
   constexpr int nout = NodeTerms<P>::nout;
   std::array<J, nout> out;
   std::array<double, nout * Pw> local;
-  terms.load_node(x, ci, vars, [&](double v, int a) { return colour[a] >= 0 ? J(v, colour[a]) : J(v); });
+  terms.load_node(x, ci, vars,
+                  [&](double v, int a) { return colour[a] >= 0 ? J(v, colour[a]) : J(v); });
   terms.node_constraints(terms.tau(ci), out.data(), vars);
   for (int o = 0; o < nout; ++o)
     for (int c = 0; c < Pw; ++c) local[o * Pw + c] = out[o].v[c];
@@ -44,7 +45,8 @@ template <int Pw, class P>
 void node_jacobians(const NodeTerms<P>& terms, const std::array<int, NodeTerms<P>::W>& colour,
                     const sparse::ScatterMap& map, const double* x, double* values) {
   NodeVars<P, ad::Dual<double, Pw>> vars;
-  for (int ci = 0; ci < terms.count(); ++ci) node_jacobian<Pw>(terms, colour, map, x, ci, vars, values);
+  for (int ci = 0; ci < terms.count(); ++ci)
+    node_jacobian<Pw>(terms, colour, map, x, ci, vars, values);
 }
 
 /// The Jacobian blocks four nodes per pass with Dual<Pack4, Pw>: lane l of batch b holds node
@@ -65,9 +67,8 @@ void node_jacobians_batched(const NodeTerms<P>& terms,
   std::array<J, nout> out;
   alignas(32) std::array<double, nout * Pw * lanes> local;
   NodeVars<P, J> vars;
-  vars.for_each_input([&](int a, J& z) {
-    z = colour[a] >= 0 ? J(ad::Pack4(0.0), colour[a]) : J(ad::Pack4(0.0));
-  });
+  vars.for_each_input(
+      [&](int a, J& z) { z = colour[a] >= 0 ? J(ad::Pack4(0.0), colour[a]) : J(ad::Pack4(0.0)); });
   if constexpr (NodeTerms<P>::nt == 0) {
     vars.t0 = J(terms.t0_fixed());
     vars.tf = J(terms.tf_fixed());

@@ -198,8 +198,8 @@ class NodeTerms {
   }
 
   /// Multipliers of node ci's outputs in the unscaled Lagrangian (lambda scaled by row_scale).
-  void node_multipliers(int ci, std::span<const double> lambda, const std::vector<double>& row_scale,
-                        std::array<double, nout>& mu) const {
+  void node_multipliers(int ci, std::span<const double> lambda,
+                        const std::vector<double>& row_scale, std::array<double, nout>& mu) const {
     for (int o = 0; o < nout; ++o) mu[o] = 0;
     for (const auto& [e, b] : node_defects(ci))
       for (int c = 0; c < nx; ++c) mu[c] += b * lambda[e * nx + c] / row_scale[e * nx + c];

@@ -87,7 +87,7 @@ class TranscribedNlp {
     terms_.build(structure_, layout_, bounds_.t0_lower, bounds_.tf_lower);
     limits_ = lay_out_bounds(bounds_, scales_, layout_, terms_, structure_.defects.size());
     initial_ = sample_guess<P>(guess, bounds_, structure_, layout_, terms_.t0_fixed(),
-                            terms_.tf_fixed());
+                               terms_.tf_fixed());
     check_finite_at_guess(terms_, initial_.data());
     assembly_.build(terms_, structure_, layout_, limits_, initial_, signed_objective_scale());
     scratch_x_.resize(layout_.variables());
@@ -215,8 +215,7 @@ class TranscribedNlp {
       if constexpr (batches_nodes)
         node_jacobians_batched<Pw>(terms_, as.jac_colour, as.jac_nodes, as.jac_batches, x,
                                    values.data());
-      else
-        node_jacobians<Pw>(terms_, as.jac_colour, as.jac_nodes, x, values.data());
+      else node_jacobians<Pw>(terms_, as.jac_colour, as.jac_nodes, x, values.data());
     });
     if constexpr (nb > 0) {
       using BoundaryJet = ad::Dual<double, Wb>;
@@ -253,8 +252,8 @@ class TranscribedNlp {
       });
     } else {
       with_width<&nlp::node_widths<W>>(as.hess_width, [&](auto width) {
-        node_hessians<decltype(width)::value>(terms_, hc.slot, limits_.row_scale, as.hess_nodes,
-                                              x, sigma_u, lambda, values.data());
+        node_hessians<decltype(width)::value>(terms_, hc.slot, limits_.row_scale, as.hess_nodes, x,
+                                              sigma_u, lambda, values.data());
       });
     }
     if constexpr (nb > 0 || has_terminal_cost) {
@@ -291,7 +290,9 @@ class TranscribedNlp {
   double objective_scale() const { return scales_.objective; }
   /// +1 when the problem's objective is minimised, -1 when it is maximised: the NLP
   /// minimises objective_sign() * J / objective_scale().
-  static constexpr double objective_sign() { return ocp::sense_of<P> == ocp::Sense::maximize ? -1.0 : 1.0; }
+  static constexpr double objective_sign() {
+    return ocp::sense_of<P> == ocp::Sense::maximize ? -1.0 : 1.0;
+  }
   double signed_objective_scale() const { return objective_sign() * scales_.objective; }
   int collocation_count() const { return terms_.count(); }
   /// Colours of the column colouring of the node Jacobian block (directions needed).
@@ -315,9 +316,10 @@ class TranscribedNlp {
   /// @throws OptionError for a value that is not a NodeHessian.
   void set_node_hessian(NodeHessian method) {
     TIDE_CHECK(method == NodeHessian::SymmetricDual || method == NodeHessian::ForwardOverReverse,
-               OptionError, "set_node_hessian: " << static_cast<int>(method)
-                                                 << " is not a NodeHessian (expected SymmetricDual "
-                                                    "or ForwardOverReverse)");
+               OptionError,
+               "set_node_hessian: " << static_cast<int>(method)
+                                    << " is not a NodeHessian (expected SymmetricDual "
+                                       "or ForwardOverReverse)");
     if (method == assembly_.node_hessian) return;
     assembly_.node_hessian = method;
     assembly_.build_node_hessian_map(terms_, limits_);
@@ -333,7 +335,9 @@ class TranscribedNlp {
   /// The compile-time widths the node blocks can be evaluated with (nlp::node_widths).
   static constexpr auto node_widths() { return nlp::node_widths<W>(); }
   /// The width node_widths() rounds `needed` up to.
-  static constexpr int node_width_for(int needed) { return width_for<&nlp::node_widths<W>>(needed); }
+  static constexpr int node_width_for(int needed) {
+    return width_for<&nlp::node_widths<W>>(needed);
+  }
   /// The compile-time widths of the Taped<P> of forward-over-reverse (nlp::taped_widths).
   static constexpr auto taped_widths() { return nlp::taped_widths<W>(); }
   /// The width taped_widths() rounds a star colour count up to.
@@ -386,10 +390,10 @@ class TranscribedNlp {
   transcription::Layout layout_;
   ocp::Bounds<P> bounds_;
   ocp::Scales<P> scales_;
-  NlpBounds limits_;                  // bounds and scales per variable and row
-  std::vector<double> initial_;       // the guess, unscaled
-  std::vector<double> scratch_x_;     // the unscaled point of an evaluation
-  NodeAssembly<P> assembly_;          // patterns, seeds, scatter maps
+  NlpBounds limits_;               // bounds and scales per variable and row
+  std::vector<double> initial_;    // the guess, unscaled
+  std::vector<double> scratch_x_;  // the unscaled point of an evaluation
+  NodeAssembly<P> assembly_;       // patterns, seeds, scatter maps
 };
 
 }  // namespace tide::nlp

@@ -82,7 +82,8 @@ NodeHessianColouring<W> colour_node_hessian(const std::array<std::bitset<W>, W>&
         const auto [row, colour] = star_source(adjacency, star, r.slot[a], r.slot[b]);
         TIDE_CHECK(row >= 0, Error,
                    "TranscribedNlp: internal error: the star colouring of the node Hessian "
-                   "cannot recover entry (" << a << ", " << b << ")");
+                   "cannot recover entry ("
+                       << a << ", " << b << ")");
         r.source[static_cast<std::size_t>(a * W + b)] = {row, colour};
       }
   return r;
