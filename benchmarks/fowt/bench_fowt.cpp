@@ -3,14 +3,21 @@
 //                            counters: Ipopt iterations, seconds in derivatives, in
 //                            function values and in Ipopt itself, per solve
 //   BM_FowtAep               the whole AEP (23 bins, worker processes = cores)
+//   BM_FowtBinDesignGradient/<wind>
+//                            one bin's solve, then its gradient in the 4 tower variables
+//                            (design_gradient.hpp); counters: the solve's and the gradient's
+//                            seconds, the gradient's parts (transcription, KKT analysis,
+//                            initial-state differences) and gradient / solve
 //   BM_FowtJacobian, BM_FowtHessian, BM_FowtConstraints
 //                            derivative assembly of the FOWT NLP on the default mesh,
 //                            with nnz (ratios jac/g and hess/g from the reported times)
 // Run: build/bench/benchmarks/fowt/tide_bench_fowt --benchmark_out=benchmarks/results/fowt.json
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
 
+#include "fowt/design_gradient.hpp"
 #include "fowt/fowt.hpp"
 
 namespace {
@@ -50,6 +57,38 @@ void BM_FowtAep(benchmark::State& state) {
   state.counters["aep_gwh"] = aep;
 }
 BENCHMARK(BM_FowtAep)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+void BM_FowtBinDesignGradient(benchmark::State& state) {
+  const double wind = static_cast<double>(state.range(0));
+  double solve = 0, gradient = 0, transcription = 0, analysis = 0, initial = 0;
+  int runs = 0;
+  bool ok = true;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto s = fowt::solve_oloc(fowt::baseline_design(), tables(), wind);
+    const auto t1 = std::chrono::steady_clock::now();
+    ok = ok && s.summary.converged();
+    const auto g = fowt::bin_design_gradient(s, fowt::OlocMethod{});
+    const auto t2 = std::chrono::steady_clock::now();
+    ok = ok && g.status == tide::sensitivity::Status::ok;
+    solve += std::chrono::duration<double>(t1 - t0).count();
+    gradient += std::chrono::duration<double>(t2 - t1).count();
+    transcription += g.transcription_seconds;
+    analysis += g.analysis_seconds;
+    initial += g.initial_state_seconds;
+    ++runs;
+  }
+  state.counters["solve_s"] = solve / runs;
+  state.counters["gradient_s"] = gradient / runs;
+  state.counters["transcription_s"] = transcription / runs;
+  state.counters["kkt_analysis_s"] = analysis / runs;
+  state.counters["initial_state_s"] = initial / runs;
+  state.counters["gradient_over_solve"] = gradient / solve;
+  state.counters["kkt_analysis_over_solve"] = analysis / solve;
+  state.counters["ok"] = ok ? 1 : 0;
+}
+BENCHMARK(BM_FowtBinDesignGradient)->Arg(8)->Arg(11)->Arg(14)->Arg(20)->Unit(benchmark::kMillisecond)
+    ->Iterations(3)->UseRealTime();
 
 struct FowtNlp {
   std::unique_ptr<tide::nlp::TranscribedNlp<fowt::FowtOcp>> nlp;

@@ -18,7 +18,11 @@ elseif(TARGET tide::codesign)
 else()
   message(FATAL_ERROR "the FOWT example needs SQLite for its co-design archive (Debian libsqlite3-dev)")
 endif()
-target_link_libraries(fowt_lib INTERFACE ${fowt_codesign_target} tide::ipopt nlohmann_json::nlohmann_json
+# The design gradient (design_gradient.hpp) factorises the OLOC's KKT matrix with UMFPACK.
+if(NOT TARGET tide::suitesparse)
+  message(FATAL_ERROR "the FOWT example needs SuiteSparse for its design gradients (Debian libsuitesparse-dev)")
+endif()
+target_link_libraries(fowt_lib INTERFACE ${fowt_codesign_target} tide::ipopt tide::suitesparse nlohmann_json::nlohmann_json
                       CLI11::CLI11 Threads::Threads)
 target_compile_definitions(fowt_lib INTERFACE
   FOWT_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -36,6 +36,7 @@
 #include "fowt/mooring.hpp"
 #include "fowt/rotor_tables.hpp"
 #include "fowt/tower.hpp"
+#include "fowt/tower_terms.hpp"
 #include "fowt/turbine.hpp"
 #include "fowt/waves.hpp"
 #include "fowt/wind.hpp"
@@ -213,6 +214,12 @@ class FowtPlant {
   /// Rotor and tower aerodynamics at state x under hub wind `hub_wind` (spec b.3).
   template <class T>
   AeroState<T> aerodynamics_at(const State<T>& x, const T& hub_wind) const {
+    return aerodynamics_at(x, hub_wind, terms_);
+  }
+
+  /// The same with the tower terms given (on double or on the state's scalar).
+  template <class T, class C>
+  AeroState<T> aerodynamics_at(const State<T>& x, const T& hub_wind, const TowerTerms<C>& k) const {
     using std::abs;
     using std::cos;
     const auto& rna = rotor_nacelle;
@@ -223,7 +230,7 @@ class FowtPlant {
     AeroState<T> a;
     a.hub_wind = hub_wind;
     const T c = cos(th);
-    a.relative_wind = hub_wind * c - (vx + props_.rotor_distance * wy);
+    a.relative_wind = hub_wind * c - (vx + k.rotor_distance * wy);
     a.tip_speed_ratio = T(0.0);
     a.cp = a.ct = a.cq = T(0.0);
     a.thrust = a.torque = a.power = a.tower_drag = T(0.0);
@@ -232,8 +239,8 @@ class FowtPlant {
       a.tip_speed_ratio = omega * rna.rotor_radius / ur;
       const auto coef = tide::ad::compose<2>(
           [&](const auto& y) {
-            const auto k = tables_->evaluate(y[0], y[1]);
-            return std::array{k.cp, k.ct, k.cq};
+            const auto rc = tables_->evaluate(y[0], y[1]);
+            return std::array{rc.cp, rc.ct, rc.cq};
           },
           std::array<T, 2>{a.tip_speed_ratio, x(StateIndex::blade_pitch)});
       a.cp = coef[0];
@@ -246,9 +253,9 @@ class FowtPlant {
       a.power = a.torque * omega;
     }
     if (options_.aerodynamics && options_.tower_drag != TowerDragUse::None) {
-      const T ut = hub_wind * props_.tower_mid_shear * c - (vx + props_.tower_mid_distance * wy);
+      const T ut = hub_wind * k.tower_mid_shear * c - (vx + k.tower_mid_distance * wy);
       a.tower_drag = 0.5 * environment.rho_air * rna.tower_drag_coefficient *
-                     props_.tower_frontal_area * abs(ut) * ut;
+                     k.tower_frontal_area * abs(ut) * ut;
     }
     return a;
   }
@@ -290,9 +297,15 @@ class FowtPlant {
   /// Fore-aft bending stress at station j (0 = base) for given loads [Pa] (spec c.3).
   template <class T>
   T station_stress(int j, const T& thrust, const T& tower_drag, const T& pitch) const {
+    return station_stress(stations_[static_cast<std::size_t>(j)], thrust, tower_drag, pitch);
+  }
+
+  /// The same for station terms given (on double or on the loads' scalar).
+  template <class T, class C>
+  T station_stress(const StationTerms<C>& s, const T& thrust, const T& tower_drag,
+                   const T& pitch) const {
     using std::cos;
     using std::sin;
-    const auto& s = stations_[static_cast<std::size_t>(j)];
     const double grav = environment.g;
     const bool drag = options_.tower_drag == TowerDragUse::DynamicsAndStress ||
                       options_.tower_drag == TowerDragUse::StressOnly;
@@ -325,6 +338,10 @@ class FowtPlant {
   [[nodiscard]] double station_height(int j) const {
     return stations_[static_cast<std::size_t>(j)].z;
   }
+  /// The tower terms of the plant's design.
+  [[nodiscard]] const TowerTerms<double>& tower_terms() const { return terms_; }
+  /// The design-independent mass terms.
+  [[nodiscard]] const FixedMassTerms& fixed_mass_terms() const { return fixed_; }
 
   // ---- forces and dynamics ---------------------------------------------------------------
 
@@ -336,6 +353,13 @@ class FowtPlant {
   template <class T>
   GeneralizedForces<T> generalized_forces(const State<T>& x, const T& hub_wind, const T& t,
                                           double extra_hub_force = 0.0) const {
+    return generalized_forces(x, hub_wind, t, extra_hub_force, terms_);
+  }
+
+  /// The same with the tower terms given.
+  template <class T, class C>
+  GeneralizedForces<T> generalized_forces(const State<T>& x, const T& hub_wind, const T& t,
+                                          double extra_hub_force, const TowerTerms<C>& k) const {
     using std::cos;
     using std::sin;
     const double grav = environment.g;
@@ -350,7 +374,7 @@ class FowtPlant {
     // Gravity (paper eq. 8).
     T fx = props_.total_mass * grav * s;
     T fz = -props_.total_mass * grav * c;
-    T m = grav * s * props_.m13 + grav * c * props_.m26;
+    T m = grav * s * k.m13 + grav * c * props_.m26;
     // Hydrostatics (b.1).
     const auto hs = hydrostatic_loads(spar_, Z, th);
     fx = fx + hs.fx;
@@ -387,13 +411,13 @@ class FowtPlant {
     fz = fz + mo[1];
     m = m + mo[2];
     // Aerodynamics (b.3).
-    const auto a = aerodynamics_at(x, hub_wind);
+    const auto a = aerodynamics_at(x, hub_wind, k);
     fx = fx + a.thrust + extra_hub_force;
-    m = m + (a.thrust + extra_hub_force) * props_.rotor_distance;
+    m = m + (a.thrust + extra_hub_force) * k.rotor_distance;
     if (options_.tower_drag == TowerDragUse::DynamicsAndStress ||
         options_.tower_drag == TowerDragUse::DynamicsOnly) {
       fx = fx + a.tower_drag;
-      m = m + a.tower_drag * props_.tower_mid_distance;
+      m = m + a.tower_drag * k.tower_mid_distance;
     }
     GeneralizedForces<T> f;
     f << fx, fz, m, a.torque - x(StateIndex::generator_torque);
@@ -404,12 +428,18 @@ class FowtPlant {
   /// Kirchhoff form S (M_sys + A) nu when options.rigorous_coriolis.
   template <class T>
   tide::Vec<T, 4> coriolis(const State<T>& x) const {
+    return coriolis(x, terms_);
+  }
+
+  /// The same with the tower terms given.
+  template <class T, class C>
+  tide::Vec<T, 4> coriolis(const State<T>& x, const TowerTerms<C>& k) const {
     const T& vx = x(StateIndex::surge_velocity);
     const T& vz = x(StateIndex::heave_velocity);
     const T& wy = x(StateIndex::pitch_rate);
     const auto& P = props_;
     // Body momentum of the rigid body: p = M_sys nu (first three rows).
-    T p1 = P.total_mass * vx + P.m13 * wy;
+    T p1 = P.total_mass * vx + k.m13 * wy;
     T p2 = P.total_mass * vz - P.m26 * wy;
     tide::Vec<T, 4> out;
     if (options_.rigorous_coriolis) {
@@ -428,6 +458,13 @@ class FowtPlant {
   template <class T>
   void dynamics_at_wind(const State<T>& x, const Control<T>& u, const T& hub_wind, const T& t,
                         State<T>& xdot, double extra_hub_force = 0.0) const {
+    dynamics_at_wind(x, u, hub_wind, t, xdot, extra_hub_force, terms_);
+  }
+
+  /// The same with the tower terms given.
+  template <class T, class C>
+  void dynamics_at_wind(const State<T>& x, const Control<T>& u, const T& hub_wind, const T& t,
+                        State<T>& xdot, double extra_hub_force, const TowerTerms<C>& k) const {
     using std::cos;
     using std::sin;
     const T& th = x(StateIndex::pitch);
@@ -435,8 +472,8 @@ class FowtPlant {
     const T& vz = x(StateIndex::heave_velocity);
     const T s = sin(th);
     const T c = cos(th);
-    const auto f = generalized_forces(x, hub_wind, t, extra_hub_force);
-    const auto cor = coriolis(x);
+    const auto f = generalized_forces(x, hub_wind, t, extra_hub_force, k);
+    const auto cor = coriolis(x, k);
     tide::Vec<T, 4> rhs;
     for (int i = 0; i < 4; ++i) rhs(i) = f(i) - cor(i);
     xdot(StateIndex::surge) = vx * c + vz * s;
@@ -444,8 +481,8 @@ class FowtPlant {
     xdot(StateIndex::pitch) = x(StateIndex::pitch_rate);
     // The mass matrix is block diagonal: platform 3x3 block, rotor inertia alone.
     for (int i = 0; i < 3; ++i) {
-      T acc = inverse_platform_mass_(i, 0) * rhs(0);
-      for (int k = 1; k < 3; ++k) acc = acc + inverse_platform_mass_(i, k) * rhs(k);
+      T acc = k.inverse_platform_mass(i, 0) * rhs(0);
+      for (int j = 1; j < 3; ++j) acc = acc + k.inverse_platform_mass(i, j) * rhs(j);
       xdot(StateIndex::surge_velocity + i) = acc;
     }
     xdot(StateIndex::rotor_speed) = rhs(3) / props_.drivetrain_inertia;
@@ -500,45 +537,29 @@ class FowtPlant {
   }
 
  private:
-  struct Station {
-    double z;                  // height above the tower base [m]
-    double stress_per_moment;  // (D/2) / I [1/m^3]
-    double thrust_arm;         // z_hub,rel - z [m]
-    double drag_arm;           // (l/2 - z) for z < l/2, else 0 [m]
-    double weight_arm;         // m_RNA (l + h_RNA - z) + rho_s int_z^l A (s - z) ds [kg m]
-  };
-
   void build_properties() {
     const auto& rna = rotor_nacelle;
-    const TowerDesign& td = design_.tower;
-    const auto geo = tower_geometry(td);
-    props_.tower = tower_mass_properties(geo);
-    props_.platform_mass = ballast_platform_mass(props_.tower.mass, options_.ballast_total_mass);
-    props_.total_mass =
-        props_.platform_mass + props_.tower.mass + rna.rotor_mass + rna.nacelle_mass;
-    const double base = platform.tower_base_above_cg();
-    props_.rotor_distance = base + td.length + rna.hub_above_tower_base_minus_length;
-    props_.tower_cg_distance = base + props_.tower.cg_above_base;
-    props_.tower_mid_distance = base + 0.5 * td.length;
-    const double dr = props_.rotor_distance;
-    const double dt = props_.tower_cg_distance;
-    const double mt = props_.tower.mass;
-    props_.m13 = dr * (rna.rotor_mass + rna.nacelle_mass) + mt * dt;
-    props_.m26 = rna.nacelle_downwind_offset * rna.nacelle_mass -
+    const auto geo = tower_geometry(design_.tower);
+    const double mt = tower_mass_properties(geo).mass;
+    props_.platform_mass = ballast_platform_mass(mt, options_.ballast_total_mass);
+    fixed_.total_mass = props_.platform_mass + mt + rna.rotor_mass + rna.nacelle_mass;
+    fixed_.m26 = rna.nacelle_downwind_offset * rna.nacelle_mass -
                  rna.rotor_upwind_offset * rna.rotor_mass;
-    const double i_ty = platform.pitch_inertia + props_.tower.pitch_inertia +
-                        rna.nacelle_pitch_inertia + rna.rotor_pitch_inertia;
-    props_.m55 = i_ty +
-                 rna.rotor_mass * (dr * dr + rna.rotor_upwind_offset * rna.rotor_upwind_offset) +
-                 rna.nacelle_mass *
-                     (dr * dr + rna.nacelle_downwind_offset * rna.nacelle_downwind_offset) +
-                 dt * dt * mt;
+    fixed_.added = added_mass(spar_);
+    terms_ = fowt::tower_terms(geo, fixed_);
+    props_.tower = terms_.tower;
+    props_.total_mass = fixed_.total_mass;
+    props_.rotor_distance = terms_.rotor_distance;
+    props_.tower_cg_distance = terms_.tower_cg_distance;
+    props_.tower_mid_distance = terms_.tower_mid_distance;
+    props_.m13 = terms_.m13;
+    props_.m26 = fixed_.m26;
+    props_.m55 = terms_.m55;
     props_.drivetrain_inertia = rna.drivetrain_inertia;
-    props_.added = added_mass(spar_);
-    props_.tower_frontal_area = td.length * 0.5 * (TowerDesign::d_base + td.d_tip);
-    props_.hub_shear_factor = shear_factor(td.length);
-    const double z_mid = tower_constants.base_above_swl + 0.5 * td.length;
-    props_.tower_mid_shear = std::pow(z_mid / hub_height(td.length), environment.shear_exponent);
+    props_.added = fixed_.added;
+    props_.tower_frontal_area = terms_.tower_frontal_area;
+    props_.hub_shear_factor = terms_.hub_shear_factor;
+    props_.tower_mid_shear = terms_.tower_mid_shear;
 
     const auto& P = props_;
     mass_.setZero();
@@ -548,27 +569,16 @@ class FowtPlant {
     mass_(1, 2) = mass_(2, 1) = -P.m26;
     mass_(2, 2) = P.m55 + P.added.a33;
     mass_(3, 3) = P.drivetrain_inertia;
-    inverse_platform_mass_ = mass_.topLeftCorner<3, 3>().inverse();
     rna_offset_moment_ = rna.nacelle_mass * rna.nacelle_downwind_offset -
                          rna.rotor_mass * rna.rotor_upwind_offset;
   }
 
   void build_stress_stations() {
     const auto geo = tower_geometry(design_.tower);
-    const auto& rna = rotor_nacelle;
     const int n = options_.stress_stations;
     stations_.clear();
     stations_.reserve(static_cast<std::size_t>(n));
-    for (int j = 0; j < n; ++j) {
-      Station s{};
-      s.z = geo.length * static_cast<double>(j) / (n - 1);
-      s.stress_per_moment = 0.5 * geo.diameter(s.z) / geo.area_moment(s.z);
-      s.thrust_arm = hub_above_tower_base(geo) - s.z;
-      s.drag_arm = s.z < 0.5 * geo.length ? 0.5 * geo.length - s.z : 0.0;
-      s.weight_arm = rna.rotor_nacelle_mass() * (geo.length + rna.rna_cg_above_tower_top - s.z) +
-                     tower_mass_moment_above(geo, s.z);
-      stations_.push_back(s);
-    }
+    for (int j = 0; j < n; ++j) stations_.push_back(station_terms(geo, j, n));
   }
 
   PlantDesign design_;
@@ -579,9 +589,10 @@ class FowtPlant {
   MorisonModel morison_;
   PlantProperties props_{};
   Eigen::Matrix4d mass_ = Eigen::Matrix4d::Zero();
-  Eigen::Matrix3d inverse_platform_mass_ = Eigen::Matrix3d::Zero();
+  FixedMassTerms fixed_{};
+  TowerTerms<double> terms_{};
   double rna_offset_moment_ = 0.0;
-  std::vector<Station> stations_;
+  std::vector<StationTerms<double>> stations_;
 };
 
 /// The rotor tables of a design's blade (the original blade when the design has none).

@@ -222,18 +222,36 @@ inline OlocInitialPoint oloc_initial_point(const FowtPlant& plant, double hub_wi
   return evaluate(hi);
 }
 
-/// The OLOC problem of one wind bin (satisfies tide's problem concept).
-class FowtOcp {
+/// Indices of the tower-parametrised OCP's static parameters p = (t_base, t_tip, d_tip, l).
+struct TowerParameterIndex {
+  static constexpr int t_base = 0;  ///< wall thickness at the base [m]
+  static constexpr int t_tip = 1;   ///< wall thickness at the top [m]
+  static constexpr int d_tip = 2;   ///< outer diameter at the top [m]
+  static constexpr int length = 3;  ///< tower length [m]
+};
+inline constexpr int tower_parameter_count = 4;
+
+/// The OLOC problem of one wind bin (satisfies tide's problem concept). NP = 0: the tower is
+/// the plant's, in double (FowtOcp, what every study solves). NP = 4: the tower enters as the
+/// static parameters p = (t_base, t_tip, d_tip, l), held fixed at the plant's design by equal
+/// bounds, so that the NLP's derivatives in p, and through them the sensitivities of the
+/// optimum to the tower (design_gradient.hpp), are exact (FowtTowerOcp). The two have the same
+/// equations, rows and values at p = the plant's tower; their NLPs differ only by p's columns,
+/// which the layout puts after every state and control.
+template <int NP>
+class BasicFowtOcp {
+  static_assert(NP == 0 || NP == tower_parameter_count, "np is 0 or the 4 tower variables");
+
  public:
-  static constexpr int nx = FowtPlant::nx, nu = FowtPlant::nu, np = 0;
+  static constexpr int nx = FowtPlant::nx, nu = FowtPlant::nu, np = NP;
   static constexpr int nc = 1 + oloc_stress_stations;  ///< [P_u, sigma at the stations]
   static constexpr int nb = nc;  ///< the same at the final state (OlocSettings::final_state_limits)
   static constexpr bool fixed_horizon = true;
 
   /// @param plant the plant under the bin's wind
   /// @param x0 fixed initial state (usually oloc_initial_point(...).equilibrium.state)
-  FowtOcp(const FowtPlant& plant, const FowtPlant::State<double>& x0, const OlocSettings& settings,
-          const StressStationSelection& stations)
+  BasicFowtOcp(const FowtPlant& plant, const FowtPlant::State<double>& x0, const OlocSettings& settings,
+               const StressStationSelection& stations)
       : plant_(plant), x0_(x0), settings_(settings), stations_(stations) {
     TIDE_CHECK(settings.stress_limit > 0 && std::isfinite(settings.stress_limit), tide::BoundsError,
                "stress limit " << settings.stress_limit << " Pa; expected a positive limit");
@@ -242,16 +260,23 @@ class FowtOcp {
   }
 
   template <class T>
-  void dynamics(const tide::Vec<T, nx>& x, const tide::Vec<T, nu>& u, const tide::Vec<T, 0>& p,
+  void dynamics(const tide::Vec<T, nx>& x, const tide::Vec<T, nu>& u, const tide::Vec<T, np>& p,
                 const T& t, tide::Vec<T, nx>& xdot) const {
-    plant_.dynamics(x, u, p, t, xdot);
+    if constexpr (np == 0) {
+      plant_.dynamics(x, u, t, xdot);
+    } else {
+      plant_.dynamics_at_wind(x, u, hub_wind(p, t), t, xdot, 0.0, terms(p));
+    }
   }
 
   /// Minimised: -(P_a - w_tau tau_g'^2 - w_beta theta_b'^2) / T, so the objective is -P_out.
   template <class T>
-  T running_cost(const tide::Vec<T, nx>& x, const tide::Vec<T, nu>& u, const tide::Vec<T, 0>&,
+  T running_cost(const tide::Vec<T, nx>& x, const tide::Vec<T, nu>& u, const tide::Vec<T, np>& p,
                  const T& t) const {
-    const T pa = plant_.aero_power(x, t);
+    const T pa = [&] {
+      if constexpr (np == 0) return plant_.aero_power(x, t);
+      else return plant_.aerodynamics_at(x, hub_wind(p, t), terms(p)).power;
+    }();
     const T& dtau = u(ControlIndex::generator_torque_rate);
     const T& dbeta = u(ControlIndex::blade_pitch_rate);
     return -(pa - settings_.torque_rate_weight * dtau * dtau -
@@ -261,31 +286,56 @@ class FowtOcp {
 
   /// c = [P_u, sigma(station_1), ..., sigma(station_K)].
   template <class T>
-  void path(const tide::Vec<T, nx>& x, const tide::Vec<T, nu>&, const tide::Vec<T, 0>&, const T& t,
+  void path(const tide::Vec<T, nx>& x, const tide::Vec<T, nu>&, const tide::Vec<T, np>& p, const T& t,
             tide::Vec<T, nc>& c) const {
-    limits_at(x, t, c);
+    limits_at(x, t, p, c);
   }
 
   /// The path quantities at the final state (free rows unless final_state_limits).
   template <class T>
   void boundary(const tide::Vec<T, nx>&, const tide::Vec<T, nx>& xf, const T&, const T& tf,
-                const tide::Vec<T, 0>&, tide::Vec<T, nb>& b) const {
-    limits_at(xf, tf, b);
+                const tide::Vec<T, np>& p, tide::Vec<T, nb>& b) const {
+    limits_at(xf, tf, p, b);
+  }
+
+  /// The limits of the plant's own tower (FowtOcp; the parametrised problem takes p).
+  template <class T>
+    requires(np == 0)
+  void limits_at(const tide::Vec<T, nx>& x, const T& t, tide::Vec<T, nc>& c) const {
+    limits_at(x, t, tide::Vec<T, np>(), c);
   }
 
   template <class T>
-  void limits_at(const tide::Vec<T, nx>& x, const T& t, tide::Vec<T, nc>& c) const {
+  void limits_at(const tide::Vec<T, nx>& x, const T& t, const tide::Vec<T, np>& p,
+                 tide::Vec<T, nc>& c) const {
     c(0) = plant_.generator_power(x);
-    const auto a = plant_.aerodynamics(x, t);
-    for (int k = 0; k < oloc_stress_stations; ++k)
-      c(1 + k) = k < stations_.count
-                     ? plant_.station_stress(stations_.stations[static_cast<std::size_t>(k)], a.thrust,
-                                             a.tower_drag, x(StateIndex::pitch))
-                     : T(0.0);  // unused slot: a constant, always satisfied
+    if constexpr (np == 0) {
+      const auto a = plant_.aerodynamics(x, t);
+      for (int k = 0; k < oloc_stress_stations; ++k)
+        c(1 + k) = k < stations_.count
+                       ? plant_.station_stress(station(k), a.thrust, a.tower_drag, x(StateIndex::pitch))
+                       : T(0.0);  // unused slot: a constant, always satisfied
+    } else {
+      const TowerGeometry<T> g = geometry(p);
+      const auto a = plant_.aerodynamics_at(x, hub_wind(p, t), tower_terms(g, plant_.fixed_mass_terms()));
+      for (int k = 0; k < oloc_stress_stations; ++k)
+        c(1 + k) = k < stations_.count
+                       ? plant_.station_stress(station_terms(g, station(k), plant_.stress_station_count()),
+                                               a.thrust, a.tower_drag, x(StateIndex::pitch))
+                       : T(0.0);
+    }
   }
 
-  tide::ocp::Bounds<FowtOcp> bounds() const {
-    tide::ocp::Bounds<FowtOcp> b;
+  /// The plant's tower as the parameter vector (t_base, t_tip, d_tip, l).
+  Eigen::VectorXd tower_parameters() const {
+    const TowerDesign& d = plant_.design().tower;
+    Eigen::VectorXd p(tower_parameter_count);
+    p << d.t_base, d.t_tip, d.d_tip, d.length;
+    return p;
+  }
+
+  tide::ocp::Bounds<BasicFowtOcp> bounds() const {
+    tide::ocp::Bounds<BasicFowtOcp> b;
     const auto pb = plant_.bounds();
     b.x_lower = pb.x_lower;
     b.x_upper = pb.x_upper;
@@ -314,12 +364,13 @@ class FowtOcp {
       b.boundary_lower = b.path_lower;
       b.boundary_upper = b.path_upper;
     }
+    if constexpr (np > 0) b.p_lower = b.p_upper = tower_parameters();
     return b;
   }
 
   /// Torques of MN m, angles of degrees, power of MW, stress of MPa.
-  tide::ocp::Scales<FowtOcp> scales() const {
-    tide::ocp::Scales<FowtOcp> s;
+  tide::ocp::Scales<BasicFowtOcp> scales() const {
+    tide::ocp::Scales<BasicFowtOcp> s;
     const double deg = std::numbers::pi / 180.0;
     s.x << 10.0, 1.0, deg, 1.0, 0.1, 0.1 * deg, 1.0, 1e6, deg;
     s.u << 1e5, deg;
@@ -327,6 +378,7 @@ class FowtOcp {
     for (int k = 0; k < oloc_stress_stations; ++k) s.path(1 + k) = 1e6;
     s.boundary = s.path;
     s.objective = 1e6;
+    if constexpr (np > 0) s.p << 0.01, 0.01, 1.0, 10.0;
     return s;
   }
 
@@ -334,7 +386,7 @@ class FowtOcp {
   tide::ocp::Guess guess() const {
     const Eigen::VectorXd x0 = x0_;
     return tide::ocp::Guess::linear(x0, x0, Eigen::VectorXd::Zero(nu), Eigen::VectorXd::Zero(nu), 0.0,
-                                    settings_.horizon);
+                                    settings_.horizon, np > 0 ? tower_parameters() : Eigen::VectorXd());
   }
 
   const FowtPlant& plant() const { return plant_; }
@@ -343,10 +395,32 @@ class FowtOcp {
   const FowtPlant::State<double>& initial_state() const { return x0_; }
 
  private:
+  int station(int k) const { return stations_.stations[static_cast<std::size_t>(k)]; }
+
+  template <class T>
+  static TowerGeometry<T> geometry(const tide::Vec<T, np>& p) {
+    return TowerGeometry<T>{p(TowerParameterIndex::t_base), p(TowerParameterIndex::t_tip),
+                            p(TowerParameterIndex::d_tip), p(TowerParameterIndex::length)};
+  }
+  template <class T>
+  TowerTerms<T> terms(const tide::Vec<T, np>& p) const {
+    return tower_terms(geometry(p), plant_.fixed_mass_terms());
+  }
+  /// The plant's hub wind with the shear of tower length p(3) instead of the plant's (the
+  /// ratio is exactly 1 in value at the plant's tower).
+  template <class T>
+  T hub_wind(const tide::Vec<T, np>& p, const T& t) const {
+    return plant_.wind().speed(t) *
+           (shear_factor(p(TowerParameterIndex::length)) / plant_.tower_terms().hub_shear_factor);
+  }
+
   FowtPlant plant_;
   FowtPlant::State<double> x0_;
   OlocSettings settings_;
   StressStationSelection stations_;
 };
+
+using FowtOcp = BasicFowtOcp<0>;
+using FowtTowerOcp = BasicFowtOcp<tower_parameter_count>;
 
 }  // namespace fowt

@@ -4,6 +4,7 @@
 /// resumable, on local processes or MPI ranks) and `fowt codesign-report`
 /// (a run's table from its archive). docs/codesign.md.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "common.hpp"
 #include "fowt/codesign.hpp"
 #include "fowt/design_space.hpp"
+#include "fowt/gradient_codesign.hpp"
 #include "registry.hpp"
 
 namespace {
@@ -48,6 +50,8 @@ struct CodesignArgs {
   double horizon = fowt::OlocSettings{}.horizon;
   bool no_warm_start = false;
   bool quiet = false;
+  std::string optimizer = "cmaes";  ///< cmaes (nested, archived) | ipopt (gradient-based)
+  int max_iterations = fowt::GradientCodesignOptions{}.max_iterations;  ///< ipopt only
 };
 
 nlohmann::json design_json(const fowt::PlantDesign& d) { return fowt::to_json(d); }
@@ -165,8 +169,87 @@ nlohmann::json outcome_json(const CodesignOutcome& c, const fowt::CodesignSettin
           {"design_file", c.design_file}};
 }
 
+/// --optimizer ipopt: the gradient-based outer loop (gradient_codesign.hpp), no archive.
+int run_gradient_codesign(const CodesignArgs& a, const fowt::CodesignSettings& s, bool json, std::ostream& out) {
+  TIDE_CHECK(a.launch.db.empty() && a.launch.resume.empty(), tide::OptionError,
+             "codesign --optimizer ipopt keeps no archive; --db and --resume are for --optimizer cmaes");
+  TIDE_CHECK(a.max_iterations >= 1 && a.max_iterations <= 10000, tide::OptionError,
+             "--max-iterations " << a.max_iterations << "; expected 1 to 10000");
+  TIDE_CHECK(s.space.variables == fowt::DesignVariables::Tower, tide::OptionError,
+             "codesign --optimizer ipopt: --variables " << a.variables
+                 << "; the exact AEP gradient covers the tower only (--variables tower)");
+  fowt::cli::check_solver_setup();
+  fowt::GradientCodesignOptions o;
+  o.aep.settings = s.oloc;
+  o.aep.method = s.method;
+  o.aep.workers = a.launch.workers;
+  o.aep.warm_start = !a.no_warm_start;
+  o.aep.ballast_total_mass = s.ballast_total_mass;
+  o.max_iterations = a.max_iterations;
+  const auto start = std::chrono::steady_clock::now();
+  int count = 0;
+  if (!a.quiet)
+    o.on_evaluation = [&](const fowt::GradientEvaluation& e) {
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::cerr << "fowt codesign (ipopt): evaluation " << ++count << ": AEP " << std::setprecision(8) << e.aep_gwh
+                << " GWh" << (e.complete ? "" : " (incomplete)") << ", x = [" << std::setprecision(6);
+      for (Eigen::Index i = 0; i < e.x.size(); ++i) std::cerr << (i ? ", " : "") << e.x(i);
+      std::cerr << "], " << std::setprecision(3) << e.seconds << " s (elapsed " << t << " s)\n";
+    };
+  const fowt::GradientCodesignResult r = fowt::gradient_codesign(s.space, o);
+  TIDE_CHECK(r.x.size() == 4, tide::BoundsError,
+             "codesign --optimizer ipopt: no complete design inside the design space was evaluated ("
+                 << r.ipopt.message << ")");
+  const fowt::PlantDesign best = s.space.design_of(r.x);
+  const std::string design_file = a.design_out.empty() ? "codesign-ipopt.design.json" : a.design_out;
+  fowt::save_design(best, design_file);
+  const double mass = fowt::tower_mass_properties(fowt::tower_geometry(best.tower)).mass;
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& e : r.history)
+    history.push_back({{"x", std::vector<double>(e.x.data(), e.x.data() + e.x.size())},
+                       {"aep_gwh", e.aep_gwh},
+                       {"gradient_gwh", e.complete ? std::vector<double>(e.gradient.data(), e.gradient.data() + 4)
+                                                   : std::vector<double>()},
+                       {"complete", e.complete},
+                       {"seconds", e.seconds}});
+  if (json) {
+    out << nlohmann::json{{"optimizer", "ipopt"},
+                          {"design", design_json(best)},
+                          {"x", std::vector<double>(r.x.data(), r.x.data() + r.x.size())},
+                          {"variables", s.space.names()},
+                          {"aep_gwh", r.aep_gwh},
+                          {"initial_aep_gwh", r.initial_aep_gwh},
+                          {"gain_percent", 100.0 * (r.aep_gwh / r.initial_aep_gwh - 1.0)},
+                          {"tower_mass_kg", mass},
+                          {"evaluations", r.history.size()},
+                          {"iterations", r.ipopt.iterations},
+                          {"termination", tide::nlp::to_string(r.ipopt.status)},
+                          {"message", r.ipopt.message},
+                          {"wall_seconds", r.seconds},
+                          {"stress_limit_pa", s.oloc.stress_limit},
+                          {"design_file", design_file},
+                          {"history", history}}
+                .dump(2)
+        << "\n";
+  } else {
+    out << std::setprecision(6) << "Gradient-based co-design (Ipopt, L-BFGS; tower, stress limit "
+        << a.stress_limit_mpa << " MPa)\n"
+        << "  AEP " << r.aep_gwh << " GWh (initial design " << r.initial_aep_gwh << " GWh, " << std::showpos
+        << 100.0 * (r.aep_gwh / r.initial_aep_gwh - 1.0) << std::noshowpos << " %)\n"
+        << "  tower t_base " << best.tower.t_base << " m, t_tip " << best.tower.t_tip << " m, d_tip "
+        << best.tower.d_tip << " m, length " << best.tower.length << " m; mass " << mass / 1e3 << " t\n"
+        << "  " << r.history.size() << " evaluations, " << r.ipopt.iterations << " Ipopt iterations, " << r.seconds
+        << " s; " << tide::nlp::to_string(r.ipopt.status) << "\n"
+        << "  design file " << design_file << "\n";
+  }
+  return tide::nlp::converged(r.ipopt.status) ? 0 : 1;
+}
+
 int run_codesign(const GlobalOptions& g, const CodesignArgs& a, std::ostream& out) {
   check_codesign_args(g, a);
+  TIDE_CHECK(a.optimizer == "cmaes" || a.optimizer == "ipopt", tide::OptionError,
+             "--optimizer '" << a.optimizer.substr(0, 40) << "'; expected cmaes or ipopt");
+  if (a.optimizer == "ipopt") return run_gradient_codesign(a, settings_of(a), g.json, out);
   const fowt::CodesignSettings s = settings_of(a);
   const auto c = codesign_once(a, s, a.launch, a.design_out);
   if (!c) return 0;
@@ -342,7 +425,12 @@ const fowt::cli::Registration codesign{{
       const CLI::Option* budget = add_search_options(sub, *a);
       sub.add_option("--db", a->launch.db, "new archive (SQLite; must not exist)");
       sub.add_option("--resume", a->launch.resume, "archive of a stopped run to continue");
-      sub.add_option("--design-out", a->design_out, "final design file (default: ARCHIVE.design.json)");
+      sub.add_option("--design-out", a->design_out,
+                     "final design file (default: ARCHIVE.design.json; ipopt: codesign-ipopt.design.json)");
+      sub.add_option("--optimizer", a->optimizer,
+                     "cmaes (default: the nested CMA-ES, archived) | ipopt (gradient-based with the exact AEP "
+                     "gradient, --variables tower; no archive)");
+      sub.add_option("--max-iterations", a->max_iterations, "ipopt: outer iterations at most (default 60)");
       return [a, &g, budget](std::ostream& out) {
         a->budget_given = budget->count() > 0;
         return run_codesign(g, *a, out);
