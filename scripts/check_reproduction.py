@@ -34,7 +34,10 @@ FIGURES = {
     "stress-study": ("stress_study_power_curves.png", "stress_study_aep.png"),
     "pareto": ("pareto_front.png",),
     "oloc-waves": ("controls.png", "platform.png", "stress.png", "power.png"),
+    "gradient/baseline": ("fd_sweep.png",),
+    "gradient/optimum-45": ("aep_lines.png", "fd_sweep.png"),
 }
+TOWER_VARIABLES = ("t_base", "t_tip", "d_tip", "length")
 # The paper's values (Table 3, section 3.2, section 3.4) for the summary.
 PAPER = {"baseline_aep": 26.24, "tower45_aep": 29.22, "tower45_mass_t": 344.4, "blade45_aep": 29.34,
          "blade45_mass_t": 342.0, "tower90_mass_t": 244.9, "fatigue_still_mpa": 45.08, "fatigue_waves_mpa": 61.78}
@@ -143,6 +146,66 @@ def main():
                 lines.append(f"| {r['variable']} | {r['delta_rel']:+.2f} | {100 * r['delta_j_rel']:+.3f} |")
             else:
                 c.check(False, f"Table 4 {r['variable']} {r['delta_rel']}: solved ({r.get('error')})")
+
+    # The AEP's exact gradient (docs/fowt/gradient.md).
+    lines += ["", "## The AEP's exact gradient in the tower", "",
+              "| design | variable | value | x dAEP/dx [GWh] | through x0 [GWh] | best central difference (step) |",
+              "|---|---|---|---|---|---|"]
+    grads = {}
+    for label, f in (("baseline", "gradient_baseline.json"), ("optimum", "gradient_optimum_45.json")):
+        g = load(os.path.join(tables, f), c)
+        if not g:
+            continue
+        grads[label] = g
+        c.check(g.get("complete") is True, f"gradient {label}: every bin converged and was differentiated")
+        for i, v in enumerate(TOWER_VARIABLES):
+            total, eq, x0 = (g[k][v] for k in ("gradient_gwh_per_m", "through_equations_gwh_per_m",
+                                                "through_initial_state_gwh_per_m"))
+            c.check(abs(total - eq - x0) <= 1e-9 * max(abs(total), abs(eq), abs(x0), 1e-300),
+                    f"gradient {label} {v}: the parts through the equations and x0 add up")
+            value = g["values"][i]
+            # In GWh per unit relative change: 2 % of the slope, or 0.05 GWh (0.0005 GWh per 1 %)
+            # where the slope is near zero (an interior optimum) and the differences are noise.
+            diffs = [(abs(r["central_gwh_per_m"][v] - total) * value, r["step_rel"]) for r in g["fd_check"]]
+            best = min(diffs) if diffs else (float("nan"), None)
+            if diffs:
+                c.check(best[0] <= 0.02 * abs(total * value) + 0.05,
+                        f"gradient {label} {v}: a central difference of the AEP agrees with the exact gradient "
+                        f"({best[0]:.3g} GWh per unit relative change at step {best[1]})")
+            lines.append(f"| {label} | {v} | {value:.6g} | {total * value:+.4f} | {x0 * value:+.4f} | "
+                         f"{best[0]:.2g} GWh ({best[1]}) |")
+    gopt = grads.get("optimum")
+    if gopt:
+        for line in gopt.get("lines", []):
+            pts = [p for p in line["points"] if "aep_gwh" in p]
+            c.check(len(pts) == len(line["points"]) and len(pts) >= 2,
+                    f"gradient optimum: every point of the {line['variable']} line solved")
+    if gopt and t4 and opt:
+        lines += ["", "Table 4 to first order (the exact gradient at the optimum) beside the re-solved rows:", "",
+                  "| variable | delta_rel | predicted dJ_rel [%] | re-solved dJ_rel [%] |", "|---|---|---|---|"]
+        ref = t4["reference"]["aep_gwh"]
+        for r in t4["rows"]:
+            if "aep_gwh" not in r:
+                continue
+            i = TOWER_VARIABLES.index(r["variable"])
+            pred = gopt["gradient_gwh_per_m"][r["variable"]] * r["delta_rel"] * gopt["values"][i] / ref
+            lines.append(f"| {r['variable']} | {r['delta_rel']:+.2f} | {100 * pred:+.3f} | {100 * r['delta_j_rel']:+.3f} |")
+    gc = load(os.path.join(tables, "gradient_codesign_tower-45.json"), c)
+    if gc:
+        ok = c.check(all(k in gc for k in ("aep_gwh", "initial_aep_gwh", "evaluations", "wall_seconds", "history")),
+                     "gradient co-design: the result's keys")
+        if ok:
+            c.check(gc["aep_gwh"] >= gc["initial_aep_gwh"] * (1 - 1e-9),
+                    "gradient co-design: the result is no worse than the initial design")
+            c.check(any(e["complete"] and abs(e["aep_gwh"] - gc["aep_gwh"]) <= 1e-12 * gc["aep_gwh"]
+                        for e in gc["history"]), "gradient co-design: the result is an evaluated design")
+            cma = codesign.get("tower-45-seed1")
+            lines += ["", f"Gradient-based outer loop (Ipopt, L-BFGS): AEP {gc['aep_gwh']:.4f} GWh after "
+                          f"{gc['evaluations']} evaluations, {gc['wall_seconds']:.0f} s; {gc['termination']}" +
+                      (f"; CMA-ES seed 1: {cma['aep_gwh']:.4f} GWh after {cma['evaluations']} evaluations" if cma else "")]
+            if cma and not a.quick:
+                c.check(abs(gc["aep_gwh"] - cma["aep_gwh"]) <= 5e-4 * cma["aep_gwh"],
+                        f"gradient co-design: the AEP {gc['aep_gwh']:.4f} is within 0.05 % of CMA-ES's {cma['aep_gwh']:.4f}")
 
     # Stress study.
     ss = load(os.path.join(tables, "stress_study.json"), c)

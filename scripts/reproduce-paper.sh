@@ -89,12 +89,18 @@ if [[ $quick -eq 1 ]]; then
   stress_flags=(--limits 45 90 --horizon 60 --intervals 10)
   masses=300,350
   pareto_flags=(--horizon 20 --intervals 5 --nodes 3 --popsize 4 --max-evaluations 8)
+  fd_steps=1e-3
+  line_points=3
+  ipopt_flags=(--horizon 20 --intervals 5 --nodes 3 --max-iterations 3)
 else
   quick_flags=()
   seeds=(1 2 3)
   stress_flags=()
   masses=250,300,350
   pareto_flags=(--max-evaluations 1000)
+  fd_steps=1e-2,1e-3,1e-4,1e-5
+  line_points=41
+  ipopt_flags=()
 fi
 
 # Table 3 and the co-design figures (paper sections 2.3, 3.1).
@@ -122,6 +128,20 @@ step "figures tower-90" - "$python" "$root/scripts/plot_codesign.py" "$runs/towe
 # Table 4 at the tower-only optimum, with the optimum's own AEP as its reference row.
 step "optimum aep" "$tables/optimum_45_aep.json" "$fowt" --json --design "$opt45" aep
 step "table 4" "$tables/table4_sensitivity.json" "$fowt" --json --design "$opt45" sensitivity
+
+# Beyond the paper: the AEP's exact gradient in the tower (docs/fowt/gradient.md) at the
+# baseline and at the optimum, against central differences over a sweep of steps; the AEP along
+# a line through the optimum in each variable with the gradient's tangents (is it rugged?); the
+# first-order prediction of Table 4 (scripts/check_reproduction.py); the gradient-based outer loop.
+step "gradient baseline" "$tables/gradient_baseline.json" "$fowt" --json gradient --fd-steps "$fd_steps"
+step "gradient optimum" "$tables/gradient_optimum_45.json" "$fowt" --json --design "$opt45" gradient \
+  --fd-steps "$fd_steps" --line-points "$line_points"
+step "figures gradient baseline" - "$python" "$root/scripts/plot_gradient.py" "$tables/gradient_baseline.json" \
+  "$figures/gradient/baseline"
+step "figures gradient optimum" - "$python" "$root/scripts/plot_gradient.py" "$tables/gradient_optimum_45.json" \
+  "$figures/gradient/optimum-45"
+step "gradient codesign" "$tables/gradient_codesign_tower-45.json" "$fowt" --json codesign --optimizer ipopt --quiet \
+  --variables tower --stress-limit 45 --design-out "$runs/ipopt-tower-45.design.json" "${ipopt_flags[@]}"
 
 # Section 3.2: the stress-limit study of the two optima (Figs. 10-11).
 step "stress study" "$tables/stress_study.json" "$fowt" --json stress-study --designs "$opt45" "$opt90" "${stress_flags[@]}"

@@ -33,6 +33,7 @@ struct GradientArgs {
   std::vector<double> fd_steps;  ///< relative steps of the AEP's central differences
   int line_points = 0;           ///< points of each variable's line (0: none)
   double line_span = 0.05;       ///< the line covers value * (1 +- span)
+  double horizon = fowt::OlocSettings{}.horizon;
 };
 
 nlohmann::json named(const Eigen::Vector4d& v) {
@@ -71,6 +72,7 @@ int run_gradient(const GlobalOptions& g, const GradientArgs& a, std::ostream& ou
   const fowt::PlantDesign design = fowt::cli::design_of(g);
   fowt::AepOptions o;
   o.settings.stress_limit = a.stress_limit_mpa * 1e6;
+  o.settings.horizon = a.horizon;
   o.method = fowt::cli::oloc_method_of(a.method, a.intervals, a.nodes, a.mooring);
   o.workers = a.workers;
   const auto tables = fowt::rotor_tables_of(design);
@@ -159,6 +161,7 @@ int run_gradient(const GlobalOptions& g, const GradientArgs& a, std::ostream& ou
                          {"intervals", a.intervals},
                          {"nodes", a.nodes},
                          {"mooring", a.mooring},
+                         {"horizon_s", a.horizon},
                          {"variables", fowt::tower_parameter_names},
                          {"values", as_vector(d0)},
                          {"gradient_gwh_per_m", named(r.gwh_per_m)},
@@ -188,6 +191,8 @@ const fowt::cli::Registration gradient{{
       fowt::cli::add_mesh_options(sub, a->intervals, a->nodes);
       fowt::cli::add_mooring_option(sub, a->mooring, "mooring model: nn (default, the paper's) or catenary");
       fowt::cli::add_workers_option(sub, a->workers);
+      sub.add_option("--horizon", a->horizon, "OLOC horizon [s], 1 to 3600 (default 100; shorter for smoke tests)")
+          ->check(fowt::cli::number_in(OptionRanges::horizon_min, OptionRanges::horizon_max, "s"));
       sub.add_option("--fd-steps", a->fd_steps,
                      "relative steps of a central-difference check of the AEP, each 1e-8 to 0.1 "
                      "(8 AEP solves per step)")
