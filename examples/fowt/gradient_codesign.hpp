@@ -223,7 +223,10 @@ inline GradientCodesignResult gradient_codesign(const DesignSpace& space, const 
                                  .set("tol", options.tolerance)
                                  .set("acceptable_tol", 10 * options.tolerance)
                                  .set("max_iter", options.max_iterations)
-                                 .set("mu_strategy", "adaptive");
+                                 .set("mu_strategy", "adaptive")
+                                 // No bound relaxation: an iterate outside the box (by Ipopt's
+                                 // default 1e-8) would leave the design space (D/t 119.99999).
+                                 .set("bound_relax_factor", 0.0);
   GradientCodesignResult r;
   r.ipopt = tide::ipopt::solve(nlp, ipopt_options);
   r.history = nlp.history();
