@@ -181,7 +181,8 @@ def main():
             c.check(len(pts) == len(line["points"]) and len(pts) >= 2,
                     f"gradient optimum: every point of the {line['variable']} line solved")
     if gopt and t4 and opt:
-        lines += ["", "Table 4 to first order (the exact gradient at the optimum) beside the re-solved rows:", "",
+        lines += ["", "Table 4 to first order (the exact gradient at the optimum) beside the re-solved rows" +
+                  (" (quick mode: the gradient on a coarser mesh than Table 4's solves)" if a.quick else "") + ":", "",
                   "| variable | delta_rel | predicted dJ_rel [%] | re-solved dJ_rel [%] |", "|---|---|---|---|"]
         ref = t4["reference"]["aep_gwh"]
         for r in t4["rows"]:

@@ -90,7 +90,8 @@ if [[ $quick -eq 1 ]]; then
   masses=300,350
   pareto_flags=(--horizon 20 --intervals 5 --nodes 3 --popsize 4 --max-evaluations 8)
   fd_steps=1e-3
-  line_points=3
+  line_points=2
+  gradient_flags=(--intervals 10 --nodes 3)
   ipopt_flags=(--horizon 20 --intervals 5 --nodes 3 --max-iterations 3)
 else
   quick_flags=()
@@ -100,6 +101,7 @@ else
   pareto_flags=(--max-evaluations 1000)
   fd_steps=1e-2,1e-3,1e-4,1e-5
   line_points=41
+  gradient_flags=()
   ipopt_flags=()
 fi
 
@@ -133,9 +135,10 @@ step "table 4" "$tables/table4_sensitivity.json" "$fowt" --json --design "$opt45
 # baseline and at the optimum, against central differences over a sweep of steps; the AEP along
 # a line through the optimum in each variable with the gradient's tangents (is it rugged?); the
 # first-order prediction of Table 4 (scripts/check_reproduction.py); the gradient-based outer loop.
-step "gradient baseline" "$tables/gradient_baseline.json" "$fowt" --json gradient --fd-steps "$fd_steps"
+step "gradient baseline" "$tables/gradient_baseline.json" "$fowt" --json gradient --fd-steps "$fd_steps" \
+  "${gradient_flags[@]}"
 step "gradient optimum" "$tables/gradient_optimum_45.json" "$fowt" --json --design "$opt45" gradient \
-  --fd-steps "$fd_steps" --line-points "$line_points"
+  --fd-steps "$fd_steps" --line-points "$line_points" "${gradient_flags[@]}"
 step "figures gradient baseline" - "$python" "$root/scripts/plot_gradient.py" "$tables/gradient_baseline.json" \
   "$figures/gradient/baseline"
 step "figures gradient optimum" - "$python" "$root/scripts/plot_gradient.py" "$tables/gradient_optimum_45.json" \

@@ -4,10 +4,11 @@
 //                            function values and in Ipopt itself, per solve
 //   BM_FowtAep               the whole AEP (23 bins, worker processes = cores)
 //   BM_FowtBinDesignGradient/<wind>
-//                            one bin's solve, then its gradient in the 4 tower variables
-//                            (design_gradient.hpp); counters: the solve's and the gradient's
-//                            seconds, the gradient's parts (transcription, KKT analysis,
-//                            initial-state differences) and gradient / solve
+//                            one bin's cold solve, then its gradient in the 4 tower variables
+//                            (design_gradient.hpp: envelope theorem, no KKT solve), then the
+//                            full analysis of the same 14 columns (UMFPACK factorisation and
+//                            back-solves); counters: seconds of each part, gradient / solve
+//                            and kkt_analysis / solve
 //   BM_FowtJacobian, BM_FowtHessian, BM_FowtConstraints
 //                            derivative assembly of the FOWT NLP on the default mesh,
 //                            with nnz (ratios jac/g and hess/g from the reported times)
@@ -60,7 +61,7 @@ BENCHMARK(BM_FowtAep)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 void BM_FowtBinDesignGradient(benchmark::State& state) {
   const double wind = static_cast<double>(state.range(0));
-  double solve = 0, gradient = 0, transcription = 0, analysis = 0, initial = 0;
+  double solve = 0, gradient = 0, transcription = 0, envelope = 0, analysis = 0, initial = 0;
   int runs = 0;
   bool ok = true;
   for (auto _ : state) {
@@ -70,17 +71,21 @@ void BM_FowtBinDesignGradient(benchmark::State& state) {
     ok = ok && s.summary.converged();
     const auto g = fowt::bin_design_gradient(s, fowt::OlocMethod{});
     const auto t2 = std::chrono::steady_clock::now();
-    ok = ok && g.status == tide::sensitivity::Status::ok;
+    // The full analysis of the same columns: KKT factorisation and back-solves.
+    const auto full = fowt::bin_design_gradient(s, fowt::OlocMethod{}, fowt::initial_state_relative_step, true);
+    ok = ok && full.status == tide::sensitivity::Status::ok;
     solve += std::chrono::duration<double>(t1 - t0).count();
     gradient += std::chrono::duration<double>(t2 - t1).count();
     transcription += g.transcription_seconds;
-    analysis += g.analysis_seconds;
+    envelope += g.analysis_seconds;
+    analysis += full.analysis_seconds;
     initial += g.initial_state_seconds;
     ++runs;
   }
   state.counters["solve_s"] = solve / runs;
   state.counters["gradient_s"] = gradient / runs;
   state.counters["transcription_s"] = transcription / runs;
+  state.counters["envelope_s"] = envelope / runs;
   state.counters["kkt_analysis_s"] = analysis / runs;
   state.counters["initial_state_s"] = initial / runs;
   state.counters["gradient_over_solve"] = gradient / solve;

@@ -17,8 +17,9 @@
 ///     sweep (design_gradient_test.cpp) is flat to 1e-7 relative over four decades.
 /// The stress stations the OLOC constrains are held fixed (a discrete choice: the AEP is not
 /// differentiable where a station joins).
-/// The same analysis gives dz*/dp, the first-order change of the whole trajectory (the KKT
-/// matrix factorised once by UMFPACK, docs/sensitivity.md).
+/// The envelope theorem needs the gradient and the Jacobian at the solution only; on request
+/// (full_analysis) the same call also gives dz*/dp, the first-order change of the whole
+/// trajectory (the KKT matrix factorised once by UMFPACK, docs/sensitivity.md).
 #pragma once
 
 #include <array>
@@ -61,11 +62,12 @@ struct BinDesignGradient {
   Eigen::Vector4d p_out = Eigen::Vector4d::Zero();            ///< dP_out/dd [W per m]
   Eigen::Vector4d equations = Eigen::Vector4d::Zero();        ///< its part through the equations
   Eigen::Vector4d initial_state = Eigen::Vector4d::Zero();    ///< its part through x0(d)
-  tide::sensitivity::Status status = tide::sensitivity::Status::ok;  ///< of the KKT analysis
+  /// objective_only unless the full analysis was asked (then ok or why the KKT system failed)
+  tide::sensitivity::Status status = tide::sensitivity::Status::objective_only;
   std::string message;   ///< the analysis's message (active set, conditioning)
   double seconds = 0.0;  ///< the transcription, the analysis and the initial-state differences
   double transcription_seconds = 0.0;  ///< building the tower-parametrised NLP (sparsity, colouring)
-  double analysis_seconds = 0.0;       ///< the KKT factorisation and back-solves (UMFPACK)
+  double analysis_seconds = 0.0;       ///< the envelope theorem (and, if asked, the KKT solves)
   double initial_state_seconds = 0.0;  ///< the 8 initial points of the central differences
 };
 
@@ -93,8 +95,11 @@ inline Eigen::Matrix<double, FowtPlant::nx, tower_parameter_count> initial_state
 /// The gradient of a converged bin `solution` (solve_oloc_for) in the tower.
 /// @throws tide::Error for an unconverged solution or a plant in waves (whose initial point is
 ///   the still-water one of another plant)
+/// @param full_analysis also factorise the KKT system of the active set and back-solve for every
+///   column (dz*/dp, the analysis's status); false: dJ*/dp alone, which is all the gradient needs
 inline BinDesignGradient bin_design_gradient(const OlocSolution& solution, const OlocMethod& method,
-                                             double relative_step = initial_state_relative_step) {
+                                             double relative_step = initial_state_relative_step,
+                                             bool full_analysis = false) {
   const auto start = std::chrono::steady_clock::now();
   TIDE_CHECK(solution.problem && solution.summary.converged(), tide::BoundsError,
              "design gradient: the bin at " << solution.summary.wind_mps << " m/s is not converged ("
@@ -133,7 +138,9 @@ inline BinDesignGradient bin_design_gradient(const OlocSolution& solution, const
   const bool tied_rotor = ocp.settings().energy_neutral_rotor;
   if (tied_rotor) columns.push_back(layout.x(layout.points() - 1) + StateIndex::rotor_speed);
   const auto analysis_start = std::chrono::steady_clock::now();
-  const auto sens = tide::sensitivity::analyse_columns(program, r, columns);
+  tide::sensitivity::Options options;
+  options.objective_only = !full_analysis;
+  const auto sens = tide::sensitivity::analyse_columns(program, r, columns, options);
   const double analysis_seconds = since(analysis_start);
   auto dj = [&](std::size_t i) {
     return program.objective_scale() * sens.objective[static_cast<tide::Index>(i)] /
@@ -185,7 +192,7 @@ inline BinDesignGradient bin_design_gradient_from_json(const nlohmann::json& j) 
   using tide::sensitivity::Status;
   const std::string status = j.at("sensitivity_status").get<std::string>();
   g.status = Status::singular_kkt;
-  for (const Status s : {Status::ok, Status::singular_kkt, Status::ill_conditioned_kkt})
+  for (const Status s : {Status::ok, Status::singular_kkt, Status::ill_conditioned_kkt, Status::objective_only})
     if (status == tide::sensitivity::to_string(s)) g.status = s;
   g.seconds = j.at("seconds").get<double>();
   g.transcription_seconds = j.at("transcription_seconds").get<double>();
@@ -224,8 +231,9 @@ inline AepGradient compute_aep_gradient(const PlantDesign& design, AepOptions op
     BinDesignGradient g;
     if (!out.aep.bins[j].converged() || rec.is_null() || rec.contains("gradient_error")) {
       out.complete = false;
-      if (rec.is_object() && rec.contains("gradient_error")) g.message = rec.at("gradient_error").get<std::string>();
-      g.status = tide::sensitivity::Status::singular_kkt;
+      g.message = rec.is_object() && rec.contains("gradient_error")
+                      ? rec.at("gradient_error").get<std::string>()
+                      : "no gradient: the bin did not converge (" + out.aep.bins[j].message + ")";
     } else {
       g = bin_design_gradient_from_json(rec);
       out.gwh_per_m += hours_per_year * out.aep.bins[j].weight * g.p_out / 1e9;

@@ -138,6 +138,25 @@ TEST(BrachistochroneSensitivity, GravityDerivativesMatchTheExactScaling) {
   }
 }
 
+// Options::objective_only: the envelope theorem's dJ/dg alone (no Hessian, no factorisation),
+// the same number as the full analysis; nothing to predict with.
+TEST(BrachistochroneSensitivity, ObjectiveOnlyGivesTheSameEnvelopeDerivative) {
+  const std::vector<Case> all = cases();
+  const Case& c = all.front();
+  Solved s = solve_at(9.81, c.method, c.mesh);
+  const auto full = tide::sensitivity::analyse(s.program, s.result);
+  tide::sensitivity::Options o;
+  o.objective_only = true;
+  const auto only = tide::sensitivity::analyse(s.program, s.result, {}, o);
+  ASSERT_TRUE(full.ok()) << full.message();
+  EXPECT_EQ(only.status(), tide::sensitivity::Status::objective_only);
+  EXPECT_EQ(tide::sensitivity::to_string(only.status()), "objective_only");
+  ASSERT_EQ(only.objective.size(), 1);
+  EXPECT_EQ(only.objective[0], full.objective[0]);
+  EXPECT_EQ(only.variables.size(), 0);
+  EXPECT_THROW((void)only.nlp.predict(VectorXd::Constant(1, 0.01)), tide::Error);
+}
+
 // The first-order prediction at g + dg against the re-solve: its error is the second-order
 // term of the exact scaling, v (sqrt(1 + e) - 1 - e/2) and tf (1/sqrt(1 + e) - 1 + e/2),
 // e = dg / g, so it falls by 4 when dg halves.

@@ -242,7 +242,9 @@ int run_gradient_codesign(const CodesignArgs& a, const fowt::CodesignSettings& s
         << " s; " << tide::nlp::to_string(r.ipopt.status) << "\n"
         << "  design file " << design_file << "\n";
   }
-  return tide::nlp::converged(r.ipopt.status) ? 0 : 1;
+  // The iteration budget is a normal stop (as CMA-ES's evaluation budget); any other Ipopt
+  // failure is an exit 1, with the best design found still written.
+  return tide::nlp::converged(r.ipopt.status) || r.ipopt.status == tide::nlp::Status::MaxIterations ? 0 : 1;
 }
 
 int run_codesign(const GlobalOptions& g, const CodesignArgs& a, std::ostream& out) {

@@ -37,6 +37,7 @@ enum class Status {
   ok,                   ///< derivatives computed
   singular_kkt,         ///< the KKT matrix of the active set is singular: no derivatives
   ill_conditioned_kkt,  ///< its reciprocal condition number is below LuOptions::rcond_min
+  objective_only,       ///< Options::objective_only: dJ*/dp alone, the KKT system not formed
 };
 
 inline std::string to_string(Status s) {
@@ -44,6 +45,7 @@ inline std::string to_string(Status s) {
     case Status::ok: return "ok";
     case Status::singular_kkt: return "singular_kkt";
     case Status::ill_conditioned_kkt: return "ill_conditioned_kkt";
+    case Status::objective_only: return "objective_only";
   }
   return "unknown";
 }
@@ -51,6 +53,9 @@ inline std::string to_string(Status s) {
 struct Options {
   ActiveSetOptions active_set;
   linalg::LuOptions lu;
+  /// Only dJ*/dp (the envelope theorem needs the gradient and the Jacobian at the solution,
+  /// no Hessian and no factorisation): a design gradient that does not predict the trajectory.
+  bool objective_only = false;
 };
 
 /// Derivatives of a solution with respect to the parameters (NLP columns held fixed), in the
@@ -133,12 +138,17 @@ Sensitivity analyse_columns(N& nlp, const nlp::Result& result, const std::vector
   const VectorXd grad = gradient_vector(nlp, result.x);
   const VectorXd g = constraint_vector(nlp, result.x);
   const SparseMatrix jac = jacobian_matrix(nlp, result.x);
-  const SparseMatrix hess = hessian_matrix(nlp, result.x, 1.0, result.lambda);
 
   // Envelope theorem: dJ*/dp = dL/dp at the primal-dual point.
   const VectorXd dl = grad + jac.transpose() * result.lambda;
   s.objective.resize(k);
   for (Index i = 0; i < k; ++i) s.objective[i] = dl[parameters[static_cast<std::size_t>(i)]];
+  if (options.objective_only) {
+    s.status = Status::objective_only;
+    s.message = "dJ*/dp only (Options::objective_only): the KKT system was not formed";
+    return s;
+  }
+  const SparseMatrix hess = hessian_matrix(nlp, result.x, 1.0, result.lambda);
 
   s.active_set = identify_active_set(b, result, g, grad, options.active_set);
   // KKT unknowns: free variables, then active rows.

@@ -163,7 +163,12 @@ void expect_gradient_matches_resolves(double wind) {
                                       b.settings, b.method);
   ASSERT_TRUE(s.summary.converged()) << s.summary.message;
   const fowt::BinDesignGradient g = fowt::bin_design_gradient(s, b.method);
-  EXPECT_EQ(g.status, tide::sensitivity::Status::ok) << g.message;
+  EXPECT_EQ(g.status, tide::sensitivity::Status::objective_only) << g.message;
+  // The full analysis (KKT factorisation and back-solves) gives the same envelope derivative.
+  const fowt::BinDesignGradient full =
+      fowt::bin_design_gradient(s, b.method, fowt::initial_state_relative_step, true);
+  EXPECT_EQ(full.status, tide::sensitivity::Status::ok) << full.message;
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(full.p_out(i), g.p_out(i), 1e-12 * std::abs(g.p_out(i))) << i;
   const Eigen::Vector4d d0 = fowt::tower_vector(design.tower);
   for (int i = 0; i < 4; ++i) {
     const double h = 1e-4 * d0(i);
