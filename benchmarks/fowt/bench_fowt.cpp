@@ -61,7 +61,8 @@ BENCHMARK(BM_FowtAep)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 void BM_FowtBinDesignGradient(benchmark::State& state) {
   const double wind = static_cast<double>(state.range(0));
-  double solve = 0, gradient = 0, transcription = 0, envelope = 0, analysis = 0, initial = 0;
+  double solve = 0, gradient = 0, transcription = 0, envelope = 0, analysis = 0, initial = 0, hessian = 0,
+         factor = 0;
   int runs = 0;
   bool ok = true;
   for (auto _ : state) {
@@ -79,6 +80,8 @@ void BM_FowtBinDesignGradient(benchmark::State& state) {
     transcription += g.transcription_seconds;
     envelope += g.analysis_seconds;
     analysis += full.analysis_seconds;
+    hessian += full.hessian_seconds;
+    factor += full.factor_seconds;
     initial += g.initial_state_seconds;
     ++runs;
   }
@@ -90,6 +93,9 @@ void BM_FowtBinDesignGradient(benchmark::State& state) {
   state.counters["initial_state_s"] = initial / runs;
   state.counters["gradient_over_solve"] = gradient / solve;
   state.counters["kkt_analysis_over_solve"] = analysis / solve;
+  state.counters["kkt_hessian_s"] = hessian / runs;
+  state.counters["kkt_factor_solve_s"] = factor / runs;
+  state.counters["kkt_factor_solve_over_solve"] = factor / solve;
   state.counters["ok"] = ok ? 1 : 0;
 }
 BENCHMARK(BM_FowtBinDesignGradient)->Arg(8)->Arg(11)->Arg(14)->Arg(20)->Unit(benchmark::kMillisecond)

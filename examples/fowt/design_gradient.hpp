@@ -69,6 +69,8 @@ struct BinDesignGradient {
   double transcription_seconds = 0.0;  ///< building the tower-parametrised NLP (sparsity, colouring)
   double analysis_seconds = 0.0;       ///< the envelope theorem (and, if asked, the KKT solves)
   double initial_state_seconds = 0.0;  ///< the 8 initial points of the central differences
+  double hessian_seconds = 0.0;  ///< full analysis only: the Hessian of the Lagrangian at the solution
+  double factor_seconds = 0.0;   ///< full analysis only: the UMFPACK factorisation and the back-solves
 };
 
 /// d x0 / d d by central differences of oloc_initial_point, one column per tower variable.
@@ -150,6 +152,8 @@ inline BinDesignGradient bin_design_gradient(const OlocSolution& solution, const
   BinDesignGradient g;
   g.status = sens.status;
   g.message = sens.message;
+  g.hessian_seconds = sens.hessian_seconds;
+  g.factor_seconds = sens.factor_seconds;
   for (int i = 0; i < tower_parameter_count; ++i) g.equations(i) = -dj(static_cast<std::size_t>(i));
   Eigen::Matrix<double, 1, FowtPlant::nx> dj_dx0;
   for (int k = 0; k < FowtPlant::nx; ++k) dj_dx0(k) = dj(static_cast<std::size_t>(tower_parameter_count + k));

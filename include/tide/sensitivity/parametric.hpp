@@ -18,6 +18,7 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -72,6 +73,8 @@ struct Sensitivity {
   Index free_variables = 0, active_constraints = 0;  ///< the KKT matrix is their sum square
   double rcond = 0;           ///< estimated reciprocal condition number of the KKT matrix
   double backward_error = 0;  ///< of the KKT solves
+  double hessian_seconds = 0;  ///< evaluating the Hessian of the Lagrangian at the solution
+  double factor_seconds = 0;   ///< factorising the KKT matrix (and its condition estimate) and the solves
   nlp::Result base;           ///< the primal-dual point the derivatives are taken at
 
   bool ok() const { return status == Status::ok; }
@@ -148,7 +151,10 @@ Sensitivity analyse_columns(N& nlp, const nlp::Result& result, const std::vector
     s.message = "dJ*/dp only (Options::objective_only): the KKT system was not formed";
     return s;
   }
+  using Clock = std::chrono::steady_clock;
+  const auto hessian_start = Clock::now();
   const SparseMatrix hess = hessian_matrix(nlp, result.x, 1.0, result.lambda);
+  s.hessian_seconds = std::chrono::duration<double>(Clock::now() - hessian_start).count();
 
   s.active_set = identify_active_set(b, result, g, grad, options.active_set);
   // KKT unknowns: free variables, then active rows.
@@ -208,6 +214,7 @@ Sensitivity analyse_columns(N& nlp, const nlp::Result& result, const std::vector
   }
   SparseMatrix kkt(nf + na, nf + na);
   kkt.setFromTriplets(t.begin(), t.end());
+  const auto factor_start = Clock::now();
   const linalg::SymmetricLu lu(std::move(kkt), options.lu);
   s.rcond = lu.rcond();
   if (lu.status() == linalg::FactorStatus::singular) {
@@ -226,6 +233,7 @@ Sensitivity analyse_columns(N& nlp, const nlp::Result& result, const std::vector
     return s;
   }
   const MatrixXd sol = lu.solve(rhs);
+  s.factor_seconds = std::chrono::duration<double>(Clock::now() - factor_start).count();
   s.backward_error = lu.backward_error(sol, rhs);
 
   s.x = MatrixXd::Zero(n, k);
