@@ -338,6 +338,10 @@ class FowtPlant {
   [[nodiscard]] double station_height(int j) const {
     return stations_[static_cast<std::size_t>(j)].z;
   }
+  /// The terms of station j (0 = base) of the plant's stations.
+  [[nodiscard]] const StationTerms<double>& station(int j) const {
+    return stations_[static_cast<std::size_t>(j)];
+  }
   /// The tower terms of the plant's design.
   [[nodiscard]] const TowerTerms<double>& tower_terms() const { return terms_; }
   /// The design-independent mass terms.
@@ -561,14 +565,9 @@ class FowtPlant {
     props_.hub_shear_factor = terms_.hub_shear_factor;
     props_.tower_mid_shear = terms_.tower_mid_shear;
 
-    const auto& P = props_;
     mass_.setZero();
-    mass_(0, 0) = P.total_mass + P.added.a11;
-    mass_(0, 2) = mass_(2, 0) = P.m13 + P.added.a13;
-    mass_(1, 1) = P.total_mass + P.added.a22;
-    mass_(1, 2) = mass_(2, 1) = -P.m26;
-    mass_(2, 2) = P.m55 + P.added.a33;
-    mass_(3, 3) = P.drivetrain_inertia;
+    mass_.topLeftCorner<3, 3>() = terms_.platform_mass;
+    mass_(3, 3) = props_.drivetrain_inertia;
     rna_offset_moment_ = rna.nacelle_mass * rna.nacelle_downwind_offset -
                          rna.rotor_mass * rna.rotor_upwind_offset;
   }

@@ -262,21 +262,14 @@ class BasicFowtOcp {
   template <class T>
   void dynamics(const tide::Vec<T, nx>& x, const tide::Vec<T, nu>& u, const tide::Vec<T, np>& p,
                 const T& t, tide::Vec<T, nx>& xdot) const {
-    if constexpr (np == 0) {
-      plant_.dynamics(x, u, t, xdot);
-    } else {
-      plant_.dynamics_at_wind(x, u, hub_wind(p, t), t, xdot, 0.0, terms(p));
-    }
+    plant_.dynamics_at_wind(x, u, hub_wind(p, t), t, xdot, 0.0, terms(p));
   }
 
   /// Minimised: -(P_a - w_tau tau_g'^2 - w_beta theta_b'^2) / T, so the objective is -P_out.
   template <class T>
   T running_cost(const tide::Vec<T, nx>& x, const tide::Vec<T, nu>& u, const tide::Vec<T, np>& p,
                  const T& t) const {
-    const T pa = [&] {
-      if constexpr (np == 0) return plant_.aero_power(x, t);
-      else return plant_.aerodynamics_at(x, hub_wind(p, t), terms(p)).power;
-    }();
+    const T pa = plant_.aerodynamics_at(x, hub_wind(p, t), terms(p)).power;
     const T& dtau = u(ControlIndex::generator_torque_rate);
     const T& dbeta = u(ControlIndex::blade_pitch_rate);
     return -(pa - settings_.torque_rate_weight * dtau * dtau -
@@ -309,21 +302,11 @@ class BasicFowtOcp {
   void limits_at(const tide::Vec<T, nx>& x, const T& t, const tide::Vec<T, np>& p,
                  tide::Vec<T, nc>& c) const {
     c(0) = plant_.generator_power(x);
-    if constexpr (np == 0) {
-      const auto a = plant_.aerodynamics(x, t);
-      for (int k = 0; k < oloc_stress_stations; ++k)
-        c(1 + k) = k < stations_.count
-                       ? plant_.station_stress(station(k), a.thrust, a.tower_drag, x(StateIndex::pitch))
-                       : T(0.0);  // unused slot: a constant, always satisfied
-    } else {
-      const TowerGeometry<T> g = geometry(p);
-      const auto a = plant_.aerodynamics_at(x, hub_wind(p, t), tower_terms(g, plant_.fixed_mass_terms()));
-      for (int k = 0; k < oloc_stress_stations; ++k)
-        c(1 + k) = k < stations_.count
-                       ? plant_.station_stress(station_terms(g, station(k), plant_.stress_station_count()),
-                                               a.thrust, a.tower_drag, x(StateIndex::pitch))
-                       : T(0.0);
-    }
+    const auto a = plant_.aerodynamics_at(x, hub_wind(p, t), terms(p));
+    for (int k = 0; k < oloc_stress_stations; ++k)
+      c(1 + k) = k < stations_.count
+                     ? plant_.station_stress(station_terms_at(k, p), a.thrust, a.tower_drag, x(StateIndex::pitch))
+                     : T(0.0);  // unused slot: a constant, always satisfied
   }
 
   /// The plant's tower as the parameter vector (t_base, t_tip, d_tip, l).
@@ -402,16 +385,26 @@ class BasicFowtOcp {
     return TowerGeometry<T>{p(TowerParameterIndex::t_base), p(TowerParameterIndex::t_tip),
                             p(TowerParameterIndex::d_tip), p(TowerParameterIndex::length)};
   }
+  // One code path for both problems: the plant's own terms (double, built once) when np = 0,
+  // the terms of the tower p on the node's scalar when np = 4.
   template <class T>
-  TowerTerms<T> terms(const tide::Vec<T, np>& p) const {
-    return tower_terms(geometry(p), plant_.fixed_mass_terms());
+  decltype(auto) terms(const tide::Vec<T, np>& p) const {
+    if constexpr (np == 0) return (plant_.tower_terms());
+    else return tower_terms(geometry(p), plant_.fixed_mass_terms());
   }
-  /// The plant's hub wind with the shear of tower length p(3) instead of the plant's (the
-  /// ratio is exactly 1 in value at the plant's tower).
+  template <class T>
+  decltype(auto) station_terms_at(int k, const tide::Vec<T, np>& p) const {
+    if constexpr (np == 0) return (plant_.station(station(k)));
+    else return station_terms(geometry(p), station(k), plant_.stress_station_count());
+  }
+  /// The plant's hub wind; with np = 4, with the shear of tower length p(3) instead of the
+  /// plant's (the ratio is exactly 1 in value at the plant's tower).
   template <class T>
   T hub_wind(const tide::Vec<T, np>& p, const T& t) const {
-    return plant_.wind().speed(t) *
-           (shear_factor(p(TowerParameterIndex::length)) / plant_.tower_terms().hub_shear_factor);
+    if constexpr (np == 0) return plant_.wind().speed(t);
+    else
+      return plant_.wind().speed(t) *
+             (shear_factor(p(TowerParameterIndex::length)) / plant_.tower_terms().hub_shear_factor);
   }
 
   FowtPlant plant_;

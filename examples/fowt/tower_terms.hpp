@@ -35,7 +35,8 @@ struct TowerTerms {
   C tower_frontal_area{};  ///< A_tw = l (d_base + d_tip)/2 [m^2]
   C hub_shear_factor{};    ///< ((l + 12.4)/90)^0.2
   C tower_mid_shear{};     ///< (z_mid / z_hub)^0.2: mid-height wind / hub wind
-  Eigen::Matrix<C, 3, 3> inverse_platform_mass;  ///< inverse of the platform block of (M_sys + A)
+  Eigen::Matrix<C, 3, 3> platform_mass;          ///< the platform block of (M_sys + A)
+  Eigen::Matrix<C, 3, 3> inverse_platform_mass;  ///< its inverse
 };
 
 /// Stress coefficients of one tower station (spec c.3): sigma = stress_per_moment (T_a thrust_arm
@@ -80,7 +81,7 @@ TowerTerms<C> tower_terms(const TowerGeometry<C>& g, const FixedMassTerms& f) {
   k.hub_shear_factor = shear_factor(g.length);
   const C z_mid = tower_constants.base_above_swl + 0.5 * g.length;
   k.tower_mid_shear = pow(z_mid / hub_height(g.length), environment.shear_exponent);
-  Eigen::Matrix<C, 3, 3> m;
+  Eigen::Matrix<C, 3, 3>& m = k.platform_mass;
   m(0, 0) = f.total_mass + f.added.a11;
   m(0, 1) = m(1, 0) = C(0.0);
   m(0, 2) = m(2, 0) = k.m13 + f.added.a13;

@@ -13,6 +13,7 @@
 
 #include "fowt/design_gradient.hpp"
 #include "fowt/fowt.hpp"
+#include "fowt/gradient_codesign.hpp"
 
 namespace {
 
@@ -202,6 +203,35 @@ TEST(DesignGradient, InitialStateDifferencesAreFlatOverTheStep) {
     const double scale = a.col(i).cwiseAbs().maxCoeff();
     ASSERT_GT(scale, 0.0) << i;
     EXPECT_LT((a.col(i) - b.col(i)).cwiseAbs().maxCoeff(), 1e-4 * scale) << i;
+  }
+}
+
+// The chain rule of the gradient-based outer loop: d(t_base, t_tip, d_tip, l)/dx of the design
+// space's coordinates, against central differences of design_of, for both forms of the top wall.
+TEST(GradientCodesign, TowerJacobianMatchesCentralDifferencesOfTheDesignSpace) {
+  for (const auto wall : {fowt::TipWall::DiameterToThickness, fowt::TipWall::Thickness}) {
+    const fowt::DesignSpace space = fowt::DesignSpace::defaults(fowt::DesignVariables::Tower, wall);
+    const Eigen::VectorXd x = 0.3 * space.lower() + 0.7 * space.upper();
+    const Eigen::Matrix4d exact = fowt::tower_jacobian(space, x);
+    for (int j = 0; j < 4; ++j) {
+      const double h = 1e-6 * std::abs(x(j));
+      Eigen::VectorXd up = x, down = x;
+      up(j) += h;
+      down(j) -= h;
+      const Eigen::Vector4d central = (fowt::tower_vector(space.design_of(up).tower) -
+                                       fowt::tower_vector(space.design_of(down).tower)) /
+                                      (2 * h);
+      for (int i = 0; i < 4; ++i)
+        EXPECT_NEAR(exact(i, j), central(i), 1e-6 * std::max(1e-3, std::abs(central(i))))
+            << "d " << fowt::tower_parameter_names[static_cast<std::size_t>(i)] << " / d " << space.names()[j];
+    }
+  }
+  try {
+    (void)fowt::tower_jacobian(fowt::DesignSpace::defaults(fowt::DesignVariables::TowerBlade),
+                               fowt::DesignSpace::defaults(fowt::DesignVariables::TowerBlade).initial());
+    FAIL() << "expected tide::OptionError for blade variables";
+  } catch (const tide::OptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("tower only"), std::string::npos) << e.what();
   }
 }
 
