@@ -14,7 +14,7 @@
 ///     (energy_neutral_rotor). The envelope theorem gives dJ*/dx0 the same way (x0's columns are
 ///     fixed variables of the NLP); dx0/dd is the central difference of oloc_initial_point, a
 ///     deterministic chain of bisections and a Newton solve (no optimiser inside), whose step
-///     sweep (design_gradient_test.cpp) is flat to 1e-7 relative over four decades.
+///     sweep is flat: steps 1e-4 and 1e-6 agree to 1e-4 relative (design_gradient_test.cpp).
 /// The stress stations the OLOC constrains are held fixed (a discrete choice: the AEP is not
 /// differentiable where a station joins).
 /// The envelope theorem needs the gradient and the Jacobian at the solution only; on request
@@ -54,7 +54,8 @@ inline PlantDesign with_tower(PlantDesign d, const Eigen::Vector4d& v) {
 }
 
 /// Central-difference steps of the initial state's derivative: relative to each variable's
-/// magnitude (docs/fowt/gradient.md: the sweep is flat from 1e-3 to 1e-6).
+/// magnitude (steps 1e-4 and 1e-6 agree to 1e-4 relative; a bin's gradient with it matches
+/// re-solves to 1.3e-6, docs/fowt/gradient.md).
 inline constexpr double initial_state_relative_step = 1e-5;
 
 /// The derivative of one bin's optimum in the tower.
